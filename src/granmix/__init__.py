@@ -1,0 +1,17 @@
+"""granmix: kinetic theory of dilute granular binary mixtures.
+
+Two species of smooth inelastic hard spheres (or disks) described by the inelastic
+Boltzmann equation, solved by the Chapman–Enskog method in Sonine approximations
+(Garzó & Dufty 2002; Garzó, Montanero & Dufty 2006).
+
+The main entry point is :func:`granmix.evaluate`; the physics is organised as
+
+``parameters`` → ``hcs`` (temperature ratio, cooling rate, cumulants) → ``collision``
+(collision integrals) → ``transport`` (Navier–Stokes coefficients) → ``onsager``,
+``stability`` (analyses) → ``figures``, ``cli`` (presentation).
+"""
+
+from .api import INPUT_NAMES, OUTPUT_NAMES, Approximation, evaluate
+
+__all__ = ["evaluate", "Approximation", "INPUT_NAMES", "OUTPUT_NAMES", "__version__"]
+__version__ = "0.1.0"

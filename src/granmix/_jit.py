@@ -1,0 +1,24 @@
+"""Numba plumbing shared by the physics modules.
+
+Every physical quantity in granmix is written once, as a small pure function that uses
+only arithmetic and ``numpy`` ufuncs.  Such a function broadcasts over NumPy arrays when
+called from Python, and :func:`jitable` registers the *same* source with numba so that
+the compiled batch kernel (:mod:`granmix._kernel`) can call it on scalars -- real or
+complex (complex arguments are used for exact complex-step derivatives).  There is
+therefore one implementation of each formula, not a NumPy copy and a compiled copy.
+"""
+
+from __future__ import annotations
+
+from numba.extending import register_jitable
+
+__all__ = ["jitable"]
+
+
+def jitable(fn):
+    """Register ``fn`` for use inside numba-compiled code; return it unchanged.
+
+    The function must be branch-free arithmetic (no ``if`` on argument values) so that it
+    stays valid for NumPy arrays, numba scalars and complex numbers alike.
+    """
+    return register_jitable(fn)

@@ -1,0 +1,366 @@
+"""Compiled batch kernel: HCS solve + every transport coefficient, one state point at a time.
+
+The kernel only *orchestrates*: each formula lives in its physics module
+(:mod:`granmix.hcs`, :mod:`granmix.collision`, :mod:`granmix.transport`,
+:mod:`granmix.onsager`) as a small jitable function.  What is here is the control flow
+that cannot be branch-free: bracketing and Brent's method for the temperature ratio,
+complex-step implicit differentiation for the :math:`x_1`-derivatives, and status flags.
+
+Derivatives at constant :math:`p, T` (needed by :math:`D^*` and the heat flux) are exact to
+rounding: with :math:`F(\\gamma, x_1) = \\zeta_1^* - \\zeta_2^*` (cumulants solved inside),
+:math:`d\\gamma/dx_1 = -F_{x_1}/F_\\gamma`, the partial derivatives taken by the complex
+step :math:`\\partial_z F = \\mathrm{Im}\\,F(z + ih)/h` with :math:`h = 10^{-30}` (no
+subtractive cancellation, error :math:`O(h^2)`).  One more complex evaluation along the
+direction :math:`(1, d\\gamma/dx_1)` then gives the total derivatives of
+:math:`\\zeta^*, \\gamma_1, \\gamma_2, x_1\\gamma_1, c_1, c_2`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from . import status as st
+from .collision import (
+    heat_frequency_cross,
+    heat_frequency_self,
+    heat_mass_coupling,
+    mass_collision_frequency,
+    viscosity_frequency_cross,
+    viscosity_frequency_self,
+)
+from .hcs import (
+    cumulant_equation_coefficients,
+    partial_cooling_rates,
+    species_temperature_ratios,
+    theta_parameters,
+)
+from .onsager import onsager_p, onsager_q, onsager_r
+from .parameters import mass_fractions, size_factors
+from .transport import (
+    dufour_coefficient,
+    heat_flux_combination,
+    heat_flux_solve,
+    heat_flux_sources,
+    mutual_diffusion_reduced,
+    pressure_diffusion_reduced,
+    pressure_heat_coefficient,
+    shear_viscosity_reduced,
+    thermal_conductivity,
+    thermal_diffusion_reduced,
+)
+
+# Input columns of the kernel, in order.
+INPUTS = ("mass_ratio", "size_ratio", "x1", "alpha11", "alpha22", "alpha12", "m2", "sigma2", "n", "T")
+
+# Output columns, in order (status is returned separately as an integer bitmask).
+OUTPUTS = (
+    "gamma", "gamma1", "gamma2", "zeta_star", "nu_star", "c1", "c2",
+    "D_star", "Dp_star", "Dprime_star", "Dpp_star", "L_star", "lambda_star", "eta_star",
+    "kappa_T", "Lp_star",
+    "D", "Dp", "Dprime", "Dpp", "L", "lambda", "eta", "kappa", "L_p",
+    "P", "Q", "R",
+    "dzeta_dx1", "dgamma_dx1",
+)
+_N_OUT = len(OUTPUTS)
+_IDX = {name: i for i, name in enumerate(OUTPUTS)}
+
+_H = 1e-30  # complex step
+_SQRT_PI = math.sqrt(math.pi)
+
+
+@numba.njit(cache=True)
+def _cumulants(gamma, x1, mu, om, a11, a22, a12, d):
+    A1, B1, C1, A2, B2, C2 = cumulant_equation_coefficients(gamma, x1, mu, om, a11, a22, a12, d)
+    det = B1 * B2 - C1 * C2
+    return (C1 * A2 - A1 * B2) / det, (C2 * A1 - A2 * B1) / det, det
+
+
+@numba.njit(cache=True)
+def _residual(s, x1, mu, om, a11, a22, a12, d, cum):
+    """zeta1* - zeta2* at gamma = exp(s) (cumulants solved at that gamma if ``cum``)."""
+    gamma = math.exp(s)
+    c1 = 0.0
+    c2 = 0.0
+    if cum:
+        c1, c2, _ = _cumulants(gamma, x1, mu, om, a11, a22, a12, d)
+    z1, z2 = partial_cooling_rates(gamma, x1, mu, om, a11, a22, a12, c1, c2, d)
+    return z1 - z2
+
+
+@numba.njit(cache=True)
+def _residual_complex(gamma, x1, mu, om, a11, a22, a12, d, cum):
+    zero = gamma * 0.0
+    c1 = zero
+    c2 = zero
+    if cum:
+        c1, c2, _ = _cumulants(gamma, x1, mu, om, a11, a22, a12, d)
+    z1, z2 = partial_cooling_rates(gamma, x1, mu, om, a11, a22, a12, c1, c2, d)
+    return z1 - z2
+
+
+@numba.njit(cache=True)
+def _brent(xa, xb, fa, fb, x1, mu, om, a11, a22, a12, d, cum):
+    """Brent's method (as scipy.optimize.brentq) for _residual on the bracket [xa, xb]."""
+    xtol = 1e-14
+    rtol = 4.0 * 2.220446049250313e-16
+    xpre, xcur, fpre, fcur = xa, xb, fa, fb
+    xblk = 0.0
+    fblk = 0.0
+    spre = 0.0
+    scur = 0.0
+    if fpre == 0.0:
+        return xpre, True
+    if fcur == 0.0:
+        return xcur, True
+    for _ in range(200):
+        if fpre != 0.0 and fcur != 0.0 and ((fpre < 0.0) != (fcur < 0.0)):
+            xblk = xpre
+            fblk = fpre
+            spre = xcur - xpre
+            scur = spre
+        if abs(fblk) < abs(fcur):
+            xpre = xcur
+            xcur = xblk
+            xblk = xpre
+            fpre = fcur
+            fcur = fblk
+            fblk = fpre
+        delta = 0.5 * (xtol + rtol * abs(xcur))
+        sbis = 0.5 * (xblk - xcur)
+        if fcur == 0.0 or abs(sbis) < delta:
+            return xcur, True
+        if abs(spre) > delta and abs(fcur) < abs(fpre):
+            if xpre == xblk:
+                stry = -fcur * (xcur - xpre) / (fcur - fpre)
+            else:
+                dpre = (fpre - fcur) / (xpre - xcur)
+                dblk = (fblk - fcur) / (xblk - xcur)
+                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+            if 2.0 * abs(stry) < min(abs(spre), 3.0 * abs(sbis) - delta):
+                spre = scur
+                scur = stry
+            else:
+                spre = sbis
+                scur = sbis
+        else:
+            spre = sbis
+            scur = sbis
+        xpre = xcur
+        fpre = fcur
+        if abs(scur) > delta:
+            xcur += scur
+        elif sbis > 0.0:
+            xcur += delta
+        else:
+            xcur -= delta
+        fcur = _residual(xcur, x1, mu, om, a11, a22, a12, d, cum)
+    return xcur, False
+
+
+@numba.njit(cache=True)
+def _solve_log_gamma(s0, step, x1, mu, om, a11, a22, a12, d, cum):
+    """Bracket the root of zeta1* = zeta2* in s = ln(gamma) around s0, then Brent.
+
+    zeta1* - zeta2* -> -inf as gamma -> 0 and +inf as gamma -> inf, so the outward
+    search (doubling steps) always terminates for physical inputs.
+    """
+    f0 = _residual(s0, x1, mu, om, a11, a22, a12, d, cum)
+    if f0 == 0.0:
+        return s0, True
+    direction = -1.0 if f0 > 0.0 else 1.0
+    a = s0
+    fa = f0
+    h = step
+    for _ in range(60):
+        b = a + direction * h
+        fb = _residual(b, x1, mu, om, a11, a22, a12, d, cum)
+        if not math.isfinite(fb):
+            return math.nan, False
+        if (fb < 0.0) != (fa < 0.0) or fb == 0.0:
+            if b < a:
+                return _brent(b, a, fb, fa, x1, mu, om, a11, a22, a12, d, cum)
+            return _brent(a, b, fa, fb, x1, mu, om, a11, a22, a12, d, cum)
+        a = b
+        fa = fb
+        h *= 2.0
+        if abs(a) > 200.0:
+            break
+    return math.nan, False
+
+
+@numba.njit(cache=True)
+def _hcs_complex(gamma, x1, mu, om, a11, a22, a12, d, cum, equip):
+    """(zeta*, gamma1, gamma2, c1, c2, x1 g1^2 c1, x2 g2^2 c2) for (possibly complex) inputs."""
+    zero = gamma * 0.0 + x1 * 0.0
+    c1 = zero
+    c2 = zero
+    if cum:
+        c1, c2, _ = _cumulants(gamma, x1, mu, om, a11, a22, a12, d)
+    z1, z2 = partial_cooling_rates(gamma, x1, mu, om, a11, a22, a12, c1, c2, d)
+    g1, g2 = species_temperature_ratios(gamma, x1)
+    x2 = 1.0 - x1
+    if equip:
+        zeta = x1 * z1 + x2 * z2
+    else:
+        zeta = z1
+    return zeta, g1, g2, c1, c2, x1 * g1 * g1 * c1, x2 * g2 * g2 * c2
+
+
+@numba.njit(cache=True)
+def _point(inp, d, cum, equip, out):
+    """Evaluate one state point; fill ``out`` and return the status bitmask."""
+    mu, om, x1, a11, a22, a12, m2, sig2, n, T = (
+        inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], inp[6], inp[7], inp[8], inp[9]
+    )
+    status = 0
+    # ---- temperature ratio ---------------------------------------------------------------
+    if equip:
+        gamma = 1.0
+        dgamma = 0.0
+    else:
+        s, ok = _solve_log_gamma(0.0, 0.25, x1, mu, om, a11, a22, a12, d, False)
+        if ok and cum:
+            s, ok = _solve_log_gamma(s, 0.02, x1, mu, om, a11, a22, a12, d, True)
+        if not ok or not math.isfinite(s):
+            for k in range(_N_OUT):
+                out[k] = math.nan
+            return st.GAMMA_UNSOLVED
+        gamma = math.exp(s)
+        fg = _residual_complex(complex(gamma, _H), x1, mu, om, a11, a22, a12, d, cum).imag / _H
+        fx = _residual_complex(gamma, complex(x1, _H), mu, om, a11, a22, a12, d, cum).imag / _H
+        dgamma = -fx / fg
+    # ---- HCS values and exact x1-derivatives ----------------------------------------------
+    zc = _hcs_complex(complex(gamma, _H * dgamma), complex(x1, _H), mu, om, a11, a22, a12, d, cum, equip)
+    zeta = zc[0].real
+    g1 = zc[1].real
+    g2 = zc[2].real
+    c1 = zc[3].real
+    c2 = zc[4].real
+    dzeta = zc[0].imag / _H
+    dg1 = zc[1].imag / _H
+    dg2 = zc[2].imag / _H
+    dx1g1sq_c1 = zc[5].imag / _H
+    dx2g2sq_c2 = zc[6].imag / _H
+    dx1g1 = g1 + x1 * dg1
+    if cum:
+        ylow = -16.0 / (d * (d + 2.0))
+        yhigh = 8.0 / (d + 2.0)
+        if c1 < ylow or c1 > yhigh or c2 < ylow or c2 > yhigh:
+            status |= st.DISTRIBUTION_NEGATIVE
+    x2 = 1.0 - x1
+    mu12, mu21 = mass_fractions(mu)
+    s11, s22 = size_factors(om, d)
+    t1, t2 = theta_parameters(g1, g2, mu12, mu21)
+    # ---- mass flux (first Sonine) ---------------------------------------------------------
+    nu = mass_collision_frequency(x1, mu12, mu21, a12, t1, t2, c1, c2, d)
+    den_p = nu - 1.5 * zeta + zeta * zeta / (2.0 * nu)
+    den_d = nu - 0.5 * zeta
+    if den_p <= 0.0 or den_d <= 0.0:
+        status |= st.DIFFUSION_SINGULAR
+    dps = pressure_diffusion_reduced(x1, g1, mu, zeta, nu)
+    dprs = thermal_diffusion_reduced(zeta, nu, dps)
+    ds = mutual_diffusion_reduced(dx1g1, dzeta, zeta, nu, dps)
+    # ---- heat flux (second Sonine) --------------------------------------------------------
+    nu11 = heat_frequency_self(x1, x2, s11, t1, t2, a11, a12, mu21, c1, c2, d)
+    nu22 = heat_frequency_self(x2, x1, s22, t2, t1, a22, a12, mu12, c2, c1, d)
+    nu12 = heat_frequency_cross(x2, mu12, mu21, a12, t1, t2, c1, d)
+    nu21 = heat_frequency_cross(x1, mu21, mu12, a12, t2, t1, c2, d)
+    tau12 = heat_mass_coupling(x1, x2, s11, mu12, mu21, a11, a12, t1, t2, c1, c2, d)
+    tau21 = heat_mass_coupling(x2, x1, s22, mu21, mu12, a22, a12, t2, t1, c2, c1, d)
+    y1, y2, y3, y4, y5, y6 = heat_flux_sources(
+        x1, g1, g2, zeta, tau12, tau21, ds, dps, dprs, dg1, dg2, c1, c2, dx1g1sq_c1, dx2g2sq_c2
+    )
+    dd1, dd2, l1, l2, la1, la2, delta_a, delta_b = heat_flux_solve(
+        nu11, nu12, nu21, nu22, zeta, dzeta, y1, y2, y3, y4, y5, y6
+    )
+    if delta_a <= 0.0 or delta_b <= 0.0 or (nu11 - 1.5 * zeta) <= 0.0 or (nu22 - 1.5 * zeta) <= 0.0:
+        status |= st.HEAT_SINGULAR
+    k_dpp = heat_flux_combination(x1, g1, g2, mu12, mu21, dd1, dd2, ds, d)
+    k_l = heat_flux_combination(x1, g1, g2, mu12, mu21, l1, l2, dps, d)
+    k_lam = heat_flux_combination(x1, g1, g2, mu12, mu21, la1, la2, dprs, d)
+    # ---- shear viscosity ------------------------------------------------------------------
+    lam11 = viscosity_frequency_self(x1, x2, s11, t1, t2, a11, a12, mu21, c1, c2, d)
+    lam22 = viscosity_frequency_self(x2, x1, s22, t2, t1, a22, a12, mu12, c2, c1, d)
+    lam12 = viscosity_frequency_cross(x2, mu12, mu21, a12, t1, t2, c1, d)
+    lam21 = viscosity_frequency_cross(x1, mu21, mu12, a12, t2, t1, c2, d)
+    den_eta = zeta * zeta - 2.0 * zeta * (lam11 + lam22) + 4.0 * (lam11 * lam22 - lam12 * lam21)
+    if den_eta <= 0.0 or (lam11 - 0.5 * zeta) <= 0.0 or (lam22 - 0.5 * zeta) <= 0.0:
+        status |= st.VISCOSITY_SINGULAR
+    eta_r = shear_viscosity_reduced(x1, g1, g2, zeta, lam11, lam12, lam21, lam22)
+    # ---- dimensional coefficients ---------------------------------------------------------
+    m1 = mu * m2
+    sig12 = 0.5 * (om * sig2 + sig2)
+    v0 = math.sqrt(2.0 * T * (m1 + m2) / (m1 * m2))
+    nu0 = _SQRT_PI * n * sig12 ** (d - 1.0) * v0
+    rho = n * (x1 * m1 + x2 * m2)
+    p = n * T
+    D = rho * T / (m1 * m2 * nu0) * ds
+    Dp = n * T / (rho * nu0) * dps
+    Dpr = n * T / (rho * nu0) * dprs
+    Dpp = n / ((m1 + m2) * nu0) * k_dpp
+    L = T / ((m1 + m2) * nu0) * k_l
+    lam = n * T / ((m1 + m2) * nu0) * k_lam
+    eta = n * T / nu0 * eta_r
+    kappa = thermal_conductivity(lam, Dpp, Dpr, D, rho, T, m1, m2, p)
+    kT = dufour_coefficient(Dpp, D, n, rho, T, m1, m2, d)
+    Lp = pressure_heat_coefficient(L, Dpp, Dp, D, rho, T, n, m1, m2)
+    if D <= 0.0:
+        status |= st.D_NONPOSITIVE
+    if kappa <= 0.0:
+        status |= st.KAPPA_NONPOSITIVE
+    if lam <= 0.0:
+        status |= st.LAMBDA_NONPOSITIVE
+    if eta <= 0.0:
+        status |= st.ETA_NONPOSITIVE
+    # ---- reduced forms (GMD06 (5.11)-(5.12); L_p* of Fig. 6 with nu0 in the denominator) ---
+    half_m = 0.5 * mu12 * mu21
+    out[0] = gamma
+    out[1] = g1
+    out[2] = g2
+    out[3] = zeta
+    out[4] = nu
+    out[5] = c1
+    out[6] = c2
+    out[7] = ds
+    out[8] = dps
+    out[9] = dprs
+    out[10] = half_m * k_dpp
+    out[11] = half_m * k_l
+    out[12] = half_m * k_lam
+    out[13] = eta * nu0 / (rho * v0 * v0)
+    out[14] = kT
+    out[15] = -2.0 / (d + 2.0) * (m1 + m2) * nu0 * Lp / T
+    out[16] = D
+    out[17] = Dp
+    out[18] = Dpr
+    out[19] = Dpp
+    out[20] = L
+    out[21] = lam
+    out[22] = eta
+    out[23] = kappa
+    out[24] = Lp
+    out[25] = onsager_p(x1, mu, g1, g2, zeta, nu, ds, dps, d)
+    out[26] = onsager_q(x1, mu, ds, dps)
+    out[27] = onsager_r(mu, g1, g2, out[26])
+    out[28] = dzeta
+    out[29] = dgamma
+    for k in range(_N_OUT):
+        if not math.isfinite(out[k]):
+            status |= st.NONFINITE
+            break
+    return status
+
+
+@numba.njit(cache=True)
+def evaluate_batch(inputs, valid, d, cum, equip, out, status):
+    """Evaluate every row of ``inputs`` (shape (N, 10)) whose ``valid`` flag is set."""
+    for i in range(inputs.shape[0]):
+        if not valid[i]:
+            for k in range(_N_OUT):
+                out[i, k] = math.nan
+            status[i] = st.INVALID_INPUT
+            continue
+        status[i] = _point(inputs[i], d, cum, equip, out[i])

@@ -1,0 +1,29 @@
+"""DSMC validator for the homogeneous inelastic Boltzmann equation of a binary
+granular mixture (smooth inelastic hard spheres, d = 3, or disks, d = 2).
+
+Experiments (each returns an :class:`xarray.Dataset` with ``*_err`` errors):
+
+* :func:`simulate_hcs` - homogeneous cooling state: gamma = T1/T2, cumulants c1, c2,
+  zeta* = zeta/nu0, scaled velocity distributions;
+* :func:`measure_tracer_diffusion` - tracer (x1 -> 0) diffusion coefficient from the
+  mean-square displacement (and Green–Kubo) in scaled time;
+* :func:`measure_shear_viscosity` - shear viscosity from the relaxation of a
+  homogeneous shear deformation of the HCS.
+
+Units: m2 = sigma2 = n = 1 (T = 1 for dimensional transport coefficients);
+nu0 = sqrt(pi) n sigma12^(d-1) v0, v0 = sqrt(2T(m1+m2)/(m1 m2)).  See docs/dsmc.md.
+
+This package imports nothing from ``granmix`` outside ``granmix.dsmc`` at import
+time (the theory, ``granmix.evaluate``, is imported lazily by the validation CLI).
+"""
+
+from ._params import MixtureParams, validate_mixture
+from .engine import DRIFT_TOL, HomogeneousDSMC, MomentumDriftError
+from .experiments import (NU0_DEFINITION, measure_shear_viscosity, measure_tracer_diffusion,
+                          run_ensemble, simulate_hcs)
+
+__all__ = [
+    "simulate_hcs", "measure_tracer_diffusion", "measure_shear_viscosity",
+    "HomogeneousDSMC", "MixtureParams", "validate_mixture", "run_ensemble",
+    "MomentumDriftError", "DRIFT_TOL", "NU0_DEFINITION",
+]

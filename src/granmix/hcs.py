@@ -1,0 +1,453 @@
+r"""Homogeneous cooling state (HCS) of a dilute granular binary mixture.
+
+In the HCS each species keeps its own temperature :math:`T_i = \gamma_i T`, but all
+temperatures cool at the same rate.  The temperature ratio :math:`\gamma = T_1/T_2` is
+fixed by the condition that the partial cooling rates be equal,
+:math:`\zeta_1^* = \zeta_2^* = \zeta^*` (GMD06 Eq. (A2)).  The species distributions are
+Maxwellians times a first Sonine correction whose coefficients are the fourth cumulants
+:math:`c_i`; the seed paper's Appendix A sets :math:`c_i = 0`, the full theory
+(``cumulants=True``) keeps them to first order.
+
+Units and conventions
+---------------------
+* :math:`\gamma_i = T_i/T` with :math:`T = x_1T_1 + x_2T_2` (GMD06 Eq. (2.11a)).
+* :math:`\theta_1 = 1/(\mu_{21}\gamma_1)`, :math:`\theta_2 = 1/(\mu_{12}\gamma_2)`
+  (GMD06 below Eq. (A2)); :math:`\theta_i = m_i v_0^2/(2T_i)`.
+* Frequencies are reduced by :math:`\nu_0 = \sqrt{\pi}\, n\sigma_{12}^{d-1} v_0`,
+  :math:`v_0 = \sqrt{2T(m_1+m_2)/(m_1m_2)}` (GMD06 below Eq. (2.8) for ``d = 3``).
+  GMD06's printed Eq. (A2) is normalized with :math:`n\sigma_{12}^2v_0` instead (a factor
+  :math:`\sqrt{\pi}` too large); see ``docs/errata.md``, item E1.
+* The cumulant :math:`c_i` is defined by
+  :math:`\langle V^4\rangle_i = d(d+2)(T_i/m_i)^2(1 + c_i/2)`, i.e. :math:`c_i = 2a_{2,i}`.
+
+Pair functions take the *ordered* pair :math:`(i, j)` through
+:math:`t = \theta_i/\theta_j`, :math:`u = 1 + t` and :math:`w = \mu_{ji}(1+\alpha_{ij})`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._jit import jitable
+from .parameters import dimension_prefactor, mass_fractions, size_factors
+
+__all__ = [
+    "species_temperature_ratios",
+    "theta_parameters",
+    "cooling_rate_self",
+    "cooling_rate_cross",
+    "partial_cooling_rates",
+    "cumulant_equation_coefficients",
+    "cumulants_for_gamma",
+    "quasielastic_temperature_ratio",
+    "one_component_cumulant",
+]
+
+
+@jitable
+def species_temperature_ratios(gamma, x1):
+    r"""Species temperatures relative to the mixture temperature.
+
+    .. math::
+
+        \gamma_1 = \frac{T_1}{T} = \frac{\gamma}{1 + x_1(\gamma-1)}, \qquad
+        \gamma_2 = \frac{T_2}{T} = \frac{1}{1 + x_1(\gamma-1)}
+
+    GMD06 Eq. (2.11a).  Note :math:`x_1\gamma_1 + x_2\gamma_2 = 1`.
+
+    Parameters
+    ----------
+    gamma : array_like
+        Temperature ratio :math:`T_1/T_2`, dimensionless, > 0.
+    x1 : array_like
+        Mole fraction of species 1, dimensionless, in (0, 1).
+
+    Returns
+    -------
+    gamma1, gamma2 : ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> species_temperature_ratios(2.0, 0.5)
+    (1.3333333333333333, 0.6666666666666666)
+    """
+    gamma2 = 1.0 / (1.0 + x1 * (gamma - 1.0))
+    return gamma * gamma2, gamma2
+
+
+@jitable
+def theta_parameters(gamma1, gamma2, mu12, mu21):
+    r"""Inverse reduced species temperatures :math:`\theta_i = m_i v_0^2/(2T_i)`.
+
+    .. math::
+
+        \theta_1 = \frac{1}{\mu_{21}\gamma_1}, \qquad \theta_2 = \frac{1}{\mu_{12}\gamma_2}
+
+    GMD06 below Eq. (A2).
+
+    Parameters
+    ----------
+    gamma1, gamma2 : array_like
+        :math:`T_i/T`, dimensionless.
+    mu12, mu21 : array_like
+        :math:`m_i/(m_1+m_2)`, dimensionless.
+
+    Returns
+    -------
+    theta1, theta2 : ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> theta_parameters(1.0, 1.0, 0.5, 0.5)
+    (2.0, 2.0)
+    """
+    return 1.0 / (mu21 * gamma1), 1.0 / (mu12 * gamma2)
+
+
+@jitable
+def cooling_rate_self(x_i, s_ii, theta_i, alpha_ii, c_i, d):
+    r"""Contribution of like collisions :math:`i`-:math:`i` to :math:`\zeta_i^*`.
+
+    .. math::
+
+        \zeta_{ii}^* = \frac{\sqrt{2}\,P_d}{d}\, x_i s_{ii}\, \theta_i^{-1/2}
+        (1-\alpha_{ii}^2)\Big(1 + \frac{3}{32}c_i\Big),
+        \qquad P_d = \frac{\pi^{(d-2)/2}}{\Gamma(d/2)}
+
+    For ``d = 3`` and :math:`c_i = 0` this is the first term of GMD06 Eq. (A2) divided by
+    :math:`\sqrt{\pi}` (erratum E1).  The :math:`c_i` term is derived in ``docs/theory.md``.
+
+    Parameters
+    ----------
+    x_i : array_like
+        Mole fraction of species :math:`i`, dimensionless.
+    s_ii : array_like
+        :math:`(\sigma_i/\sigma_{12})^{d-1}`, dimensionless.
+    theta_i : array_like
+        :math:`\theta_i`, dimensionless.
+    alpha_ii : array_like
+        Restitution coefficient, dimensionless, in (0, 1].
+    c_i : array_like
+        Fourth cumulant of species :math:`i`, dimensionless.
+    d : int or float
+        Spatial dimension.
+
+    Returns
+    -------
+    ndarray
+        :math:`\zeta_{ii}/\nu_0`, dimensionless.
+
+    Examples
+    --------
+    >>> round(cooling_rate_self(1.0, 1.0, 2.0, 0.8, 0.0, 3), 12)  # one-component gas
+    0.24
+    """
+    pref = np.sqrt(2.0) * dimension_prefactor(d) / d
+    return pref * x_i * s_ii / np.sqrt(theta_i) * (1.0 - alpha_ii * alpha_ii) * (1.0 + 3.0 * c_i / 32.0)
+
+
+@jitable
+def cooling_rate_cross(x_j, mu_ji, alpha_ij, theta_i, theta_j, c_i, c_j, d):
+    r"""Contribution of unlike collisions :math:`i`-:math:`j` to :math:`\zeta_i^*`.
+
+    .. math::
+
+        \zeta_{ij}^* = \frac{4P_d}{d}\, x_j \mu_{ji}(1+\alpha_{ij})\,\theta_i^{-1/2}
+        \Big\{ u^{1/2}\Big(1 - \frac{w u}{2}\Big)
+        + \frac{u^{-3/2}}{32}\big[(8t + 6 - 3wu)\,c_i - t^2(2 + 3wu)\,c_j\big]\Big\}
+
+    with :math:`t = \theta_i/\theta_j`, :math:`u = 1 + t`, :math:`w = \mu_{ji}(1+\alpha_{ij})`.
+    For ``d = 3``, :math:`c = 0` it is the second term of GMD06 Eq. (A2) divided by
+    :math:`\sqrt{\pi}` (erratum E1), since
+    :math:`\theta_i^{-1/2}u^{1/2} = [(\theta_i+\theta_j)/(\theta_i\theta_j)]^{1/2}`.
+    The collision transfers energy *to* the colder species, so the term is negative when
+    :math:`T_j` is large enough (:math:`wu > 2`).
+
+    Parameters
+    ----------
+    x_j : array_like
+        Mole fraction of the collision partner, dimensionless.
+    mu_ji : array_like
+        :math:`m_j/(m_i+m_j)`, dimensionless.
+    alpha_ij : array_like
+        Restitution coefficient for unlike collisions, dimensionless, in (0, 1].
+    theta_i, theta_j : array_like
+        :math:`\theta` parameters of the two species, dimensionless.
+    c_i, c_j : array_like
+        Fourth cumulants, dimensionless.
+    d : int or float
+        Spatial dimension.
+
+    Returns
+    -------
+    ndarray
+        :math:`\zeta_{ij}/\nu_0`, dimensionless.
+
+    Examples
+    --------
+    >>> round(cooling_rate_cross(1.0, 0.5, 0.8, 2.0, 2.0, 0.0, 0.0, 3), 12)
+    0.24
+    """
+    t = theta_i / theta_j
+    u = 1.0 + t
+    w = mu_ji * (1.0 + alpha_ij)
+    su = np.sqrt(u)
+    body = su * (1.0 - 0.5 * w * u) + ((8.0 * t + 6.0 - 3.0 * w * u) * c_i - t * t * (2.0 + 3.0 * w * u) * c_j) / (
+        32.0 * u * su
+    )
+    return 4.0 * dimension_prefactor(d) / d * x_j * mu_ji * (1.0 + alpha_ij) / np.sqrt(theta_i) * body
+
+
+@jitable
+def partial_cooling_rates(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12, c1, c2, d):
+    r"""Reduced partial cooling rates :math:`\zeta_1^*, \zeta_2^*` at a given :math:`\gamma`.
+
+    .. math::
+
+        \zeta_i^* = \frac{\zeta_i}{\nu_0} = \zeta_{ii}^* + \zeta_{ij}^*,\qquad
+        \zeta_i = -\frac{m_i}{d\, n_i T_i}\sum_j \int d\mathbf{v}\, V^2 J_{ij}[f_i, f_j]
+
+    See :func:`cooling_rate_self` and :func:`cooling_rate_cross`; GMD06 Eq. (A2)
+    (corrected, erratum E1).  In the HCS :math:`\gamma` is the root of
+    :math:`\zeta_1^* = \zeta_2^*`.
+
+    Parameters
+    ----------
+    gamma : array_like
+        Trial temperature ratio :math:`T_1/T_2`, dimensionless, > 0.
+    x1 : array_like
+        Mole fraction of species 1, dimensionless.
+    mass_ratio, size_ratio : array_like
+        :math:`m_1/m_2` and :math:`\sigma_1/\sigma_2`, dimensionless.
+    alpha11, alpha22, alpha12 : array_like
+        Restitution coefficients, dimensionless.
+    c1, c2 : array_like
+        Fourth cumulants, dimensionless (0 for the Maxwellian approximation).
+    d : int or float
+        Spatial dimension.
+
+    Returns
+    -------
+    zeta1, zeta2 : ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    Mechanically equivalent species at :math:`\gamma = 1` cool at the one-component rate
+    :math:`\zeta^* = \tfrac23(1-\alpha^2)`:
+
+    >>> [round(z, 12) for z in partial_cooling_rates(1.0, 0.3, 1.0, 1.0, 0.8, 0.8, 0.8, 0.0, 0.0, 3)]
+    [0.24, 0.24]
+    """
+    mu12, mu21 = mass_fractions(mass_ratio)
+    s11, s22 = size_factors(size_ratio, d)
+    x2 = 1.0 - x1
+    g1, g2 = species_temperature_ratios(gamma, x1)
+    t1, t2 = theta_parameters(g1, g2, mu12, mu21)
+    z1 = cooling_rate_self(x1, s11, t1, alpha11, c1, d) + cooling_rate_cross(x2, mu21, alpha12, t1, t2, c1, c2, d)
+    z2 = cooling_rate_self(x2, s22, t2, alpha22, c2, d) + cooling_rate_cross(x1, mu12, alpha12, t2, t1, c2, c1, d)
+    return z1, z2
+
+
+@jitable
+def _cumulant_self(alpha, d):
+    # (a, b): self part of the fourth-moment balance, a + b c_i (factor x_i s_ii theta_i^-5/2)
+    a = np.sqrt(2.0) / 4.0 * (alpha * alpha - 1.0) * (2.0 * alpha * alpha - 1.0)
+    q = 9.0 + 24.0 * d + (8.0 * d - 41.0) * alpha + 30.0 * alpha * alpha * (1.0 - alpha)
+    b = -np.sqrt(2.0) / 128.0 * (1.0 + alpha) * q
+    return a, b
+
+
+@jitable
+def _cumulant_cross(t, w, d):
+    # (E0, E1, E2): cross part, E0 + E1 c_i + E2 c_j (factor x_j theta_j^-5/2)
+    u = 1.0 + t
+    wu = w * u
+    st = np.sqrt(t)
+    su = np.sqrt(u)
+    e0 = w * (wu - 2.0) * (2.0 * wu * wu - 4.0 * wu + 1.0) / (t * t * st * su)
+    nn = (
+        30.0 * wu**3
+        - 24.0 * wu * wu * (4.0 * t + 5.0)
+        + wu * (143.0 + 216.0 * t + 48.0 * t * t - 16.0 * t**3)
+        - 2.0 * (23.0 + 52.0 * t + 32.0 * t * t)
+        - 4.0 * d * wu * u * u * (2.0 * t - 1.0)
+        - 8.0 * d * u * u
+    )
+    e1 = w * nn / (16.0 * t * t * st * u * u * su)
+    e2 = 3.0 * w * (10.0 * wu**3 - 8.0 * wu * wu - 3.0 * wu - 2.0) / (16.0 * st * u * u * su)
+    return e0, e1, e2
+
+
+@jitable
+def cumulant_equation_coefficients(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12, d):
+    r"""Coefficients of the linearized fourth-moment equations of the HCS.
+
+    The fourth moment of each species decays like :math:`T^2`, so that
+    :math:`\sum_j\int V^4 J_{ij} = 2(d+2)(T_i/m_i)(1 + c_i/2)\sum_j\int V^2 J_{ij}`.
+    Keeping every term to first order in :math:`c_1, c_2` gives two linear equations
+
+    .. math::
+
+        A_1 + B_1 c_1 + C_1 c_2 = 0, \qquad A_2 + B_2 c_2 + C_2 c_1 = 0 .
+
+    With :math:`t = \theta_i/\theta_j`, :math:`u = 1+t`, :math:`w = \mu_{ji}(1+\alpha_{ij})`
+    (common factors removed),
+
+    .. math::
+
+        A_i &= x_i s_{ii}\theta_i^{-5/2}\tfrac{\sqrt2}{4}(\alpha_{ii}^2-1)(2\alpha_{ii}^2-1)
+               + x_j\theta_j^{-5/2}E_0, \\
+        B_i &= -x_i s_{ii}\theta_i^{-5/2}\tfrac{\sqrt2}{128}(1+\alpha_{ii})Q_d(\alpha_{ii})
+               + x_j\theta_j^{-5/2}E_1, \qquad C_i = x_j\theta_j^{-5/2}E_2,
+
+    :math:`Q_d(\alpha) = 9 + 24d + (8d-41)\alpha + 30\alpha^2(1-\alpha)`, and
+    :math:`E_{0,1,2}(t, w, d)` given in ``docs/theory.md`` (derived there; the companion
+    paper Garzó & Dufty 1999 is not available).  For one species this reduces to
+    :math:`c = 32(1-\alpha)(1-2\alpha^2)/Q_d(\alpha)`.
+
+    Parameters
+    ----------
+    gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12 : array_like
+        See :func:`partial_cooling_rates`; all dimensionless.
+    d : int or float
+        Spatial dimension.
+
+    Returns
+    -------
+    A1, B1, C1, A2, B2, C2 : ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> A1, B1, C1, A2, B2, C2 = cumulant_equation_coefficients(1.0, 0.5, 1.0, 1.0, 0.8, 0.8, 0.8, 3)
+    >>> round(-A1 / (B1 + C1), 10) == round(one_component_cumulant(0.8, 3), 10)
+    True
+    """
+    mu12, mu21 = mass_fractions(mass_ratio)
+    s11, s22 = size_factors(size_ratio, d)
+    x2 = 1.0 - x1
+    g1, g2 = species_temperature_ratios(gamma, x1)
+    t1, t2 = theta_parameters(g1, g2, mu12, mu21)
+    f1 = 1.0 / (t1 * t1 * np.sqrt(t1))
+    f2 = 1.0 / (t2 * t2 * np.sqrt(t2))
+    a11, b11 = _cumulant_self(alpha11, d)
+    a22, b22 = _cumulant_self(alpha22, d)
+    e0, e1, e2 = _cumulant_cross(t1 / t2, mu21 * (1.0 + alpha12), d)
+    h0, h1, h2 = _cumulant_cross(t2 / t1, mu12 * (1.0 + alpha12), d)
+    A1 = x1 * s11 * f1 * a11 + x2 * f2 * e0
+    B1 = x1 * s11 * f1 * b11 + x2 * f2 * e1
+    C1 = x2 * f2 * e2
+    A2 = x2 * s22 * f2 * a22 + x1 * f1 * h0
+    B2 = x2 * s22 * f2 * b22 + x1 * f1 * h1
+    C2 = x1 * f1 * h2
+    return A1, B1, C1, A2, B2, C2
+
+
+@jitable
+def cumulants_for_gamma(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12, d):
+    r"""Solve the linear cumulant equations for :math:`c_1, c_2` at a given :math:`\gamma`.
+
+    .. math::
+
+        c_1 = \frac{C_1A_2 - A_1B_2}{B_1B_2 - C_1C_2}, \qquad
+        c_2 = \frac{C_2A_1 - A_2B_1}{B_1B_2 - C_1C_2}
+
+    (see :func:`cumulant_equation_coefficients`).
+
+    Parameters
+    ----------
+    gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12 : array_like
+        Dimensionless; see :func:`partial_cooling_rates`.
+    d : int or float
+        Spatial dimension.
+
+    Returns
+    -------
+    c1, c2 : ndarray
+        Dimensionless fourth cumulants.
+
+    Examples
+    --------
+    >>> c1, c2 = cumulants_for_gamma(1.0, 0.4, 1.0, 1.0, 0.8, 0.8, 0.8, 3)
+    >>> round(c1, 10), round(c2, 10)
+    (0.0226952, 0.0226952)
+    """
+    A1, B1, C1, A2, B2, C2 = cumulant_equation_coefficients(
+        gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12, d
+    )
+    det = B1 * B2 - C1 * C2
+    return (C1 * A2 - A1 * B2) / det, (C2 * A1 - A2 * B1) / det
+
+
+@jitable
+def one_component_cumulant(alpha, d):
+    r"""Fourth cumulant of a one-component granular gas in the HCS (first Sonine).
+
+    .. math::
+
+        c(\alpha) = \frac{32(1-\alpha)(1-2\alpha^2)}{9 + 24d + (8d-41)\alpha + 30\alpha^2(1-\alpha)}
+
+    (van Noije & Ernst 1998; for ``d = 3`` GMD06 Eq. (2.25)).
+
+    Parameters
+    ----------
+    alpha : array_like
+        Restitution coefficient, dimensionless.
+    d : int or float
+        Spatial dimension.
+
+    Returns
+    -------
+    ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> round(one_component_cumulant(0.8, 3), 10)
+    0.0226952
+    """
+    q = 9.0 + 24.0 * d + (8.0 * d - 41.0) * alpha + 30.0 * alpha * alpha * (1.0 - alpha)
+    return 32.0 * (1.0 - alpha) * (1.0 - 2.0 * alpha * alpha) / q
+
+
+def quasielastic_temperature_ratio(x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12, d=3):
+    r"""Leading order of :math:`\gamma = T_1/T_2` as all :math:`\alpha_{ij} \to 1`.
+
+    .. math::
+
+        \gamma \simeq 1 + \frac{1}{2\mu_{12}\mu_{21}}\Big\{(\mu_{12}x_1 - \mu_{21}x_2)(1-\alpha_{12})
+        + \frac{1}{\sqrt2}\Big[s_{22}x_2\sqrt{\mu_{12}}(1-\alpha_{22})
+        - s_{11}x_1\sqrt{\mu_{21}}(1-\alpha_{11})\Big]\Big\}
+
+    GMD06 Eq. (A3) for ``d = 3`` (the paper says "quasielastic limit
+    :math:`\alpha_{ij} \ll 1`"; it means :math:`1-\alpha_{ij} \ll 1`, erratum E2).  The
+    same form holds in any ``d`` with :math:`s_{ii} = (\sigma_i/\sigma_{12})^{d-1}`,
+    because self and cross cooling rates carry the same ``d``-dependent prefactor.
+
+    Parameters
+    ----------
+    x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12 : array_like
+        Dimensionless inputs (see :func:`partial_cooling_rates`).
+    d : int, optional
+        Spatial dimension, default 3.
+
+    Returns
+    -------
+    ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> round(quasielastic_temperature_ratio(0.5, 1.0, 1.0, 0.99, 0.99, 0.99), 12)
+    1.0
+    """
+    mu12, mu21 = mass_fractions(np.asarray(mass_ratio, dtype=float))
+    s11, s22 = size_factors(np.asarray(size_ratio, dtype=float), d)
+    x2 = 1.0 - np.asarray(x1, dtype=float)
+    bracket = (mu12 * x1 - mu21 * x2) * (1.0 - alpha12) + (
+        s22 * x2 * np.sqrt(mu12) * (1.0 - alpha22) - s11 * x1 * np.sqrt(mu21) * (1.0 - alpha11)
+    ) / np.sqrt(2.0)
+    return 1.0 + bracket / (2.0 * mu12 * mu21)

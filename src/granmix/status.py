@@ -1,0 +1,89 @@
+"""Per-point status flags of a batch evaluation.
+
+Every evaluated state point carries an integer bitmask.  ``0`` means every check passed.
+Invalid inputs and an unsolvable temperature ratio give NaN outputs; the other flags mark
+points where the Sonine approximation breaks down (a denominator or determinant of the
+truncated equations has crossed zero, so a coefficient has diverged and changed sign) or a
+coefficient that must be positive is not.  Such points keep their (suspect) values so that
+the breakdown can be inspected, but they are never reported as ``ok``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["FLAGS", "describe", "names", "flag_attrs"]
+
+INVALID_INPUT = 1
+"""An input is outside its valid range (outputs are NaN)."""
+GAMMA_UNSOLVED = 2
+"""No root of zeta1* = zeta2* was found (outputs are NaN)."""
+DIFFUSION_SINGULAR = 4
+"""nu* - zeta*/2 <= 0 or nu* - 3 zeta*/2 + zeta*^2/(2 nu*) <= 0: mass-flux Sonine breakdown."""
+HEAT_SINGULAR = 8
+"""A 2x2 block determinant of the 6x6 heat-flux system (or nu_ii - 3 zeta*/2) is <= 0."""
+VISCOSITY_SINGULAR = 16
+"""The determinant of the viscosity system (or lambda_ii - zeta*/2) is <= 0."""
+D_NONPOSITIVE = 32
+"""Mutual diffusion coefficient D <= 0."""
+KAPPA_NONPOSITIVE = 64
+"""Thermal conductivity kappa <= 0."""
+LAMBDA_NONPOSITIVE = 128
+"""Heat-flux coefficient lambda (of grad T at constant p, x1) <= 0."""
+ETA_NONPOSITIVE = 256
+"""Shear viscosity eta <= 0."""
+DISTRIBUTION_NEGATIVE = 512
+"""A cumulant c_i is so large that the first-Sonine HCS distribution is negative somewhere."""
+NONFINITE = 1024
+"""Some output is not finite."""
+
+FLAGS: dict[str, int] = {
+    "invalid_input": INVALID_INPUT,
+    "gamma_unsolved": GAMMA_UNSOLVED,
+    "diffusion_singular": DIFFUSION_SINGULAR,
+    "heat_singular": HEAT_SINGULAR,
+    "viscosity_singular": VISCOSITY_SINGULAR,
+    "D_nonpositive": D_NONPOSITIVE,
+    "kappa_nonpositive": KAPPA_NONPOSITIVE,
+    "lambda_nonpositive": LAMBDA_NONPOSITIVE,
+    "eta_nonpositive": ETA_NONPOSITIVE,
+    "distribution_negative": DISTRIBUTION_NEGATIVE,
+    "nonfinite": NONFINITE,
+}
+
+
+def names(code: int) -> list[str]:
+    """Names of the flags set in ``code``.
+
+    >>> names(0)
+    []
+    >>> names(HEAT_SINGULAR | LAMBDA_NONPOSITIVE)
+    ['heat_singular', 'lambda_nonpositive']
+    """
+    return [name for name, bit in FLAGS.items() if int(code) & bit]
+
+
+def describe(code) -> np.ndarray | str:
+    """``"ok"`` or the '|'-joined flag names, elementwise.
+
+    >>> describe(0)
+    'ok'
+    >>> describe(np.array([0, 1]))
+    array(['ok', 'invalid_input'], dtype='<U13')
+    """
+    arr = np.asarray(code)
+    if arr.ndim == 0:
+        n = names(int(arr))
+        return "|".join(n) if n else "ok"
+    uniq, inverse = np.unique(arr.ravel(), return_inverse=True)
+    text = np.array([describe(int(c)) for c in uniq])
+    return text[inverse].reshape(arr.shape)
+
+
+def flag_attrs() -> dict:
+    """CF-convention attributes describing the bitmask (for xarray / netCDF)."""
+    return {
+        "flag_masks": np.array(list(FLAGS.values()), dtype=np.int64),
+        "flag_meanings": " ".join(FLAGS),
+        "long_name": "per-point status bitmask (0 = ok)",
+    }

@@ -1,0 +1,312 @@
+"""Closed-form evaluation of inelastic-Boltzmann collision integrals in dimension d.
+
+The central object is the *collision average* of a polynomial integrand ``P``:
+
+    <P> := ∫dv1 ∫dv2 φ_{a1}(v1) φ_{a2}(v2) ∫dσ̂ Θ(σ̂·g)(σ̂·g) P(v1, v2, σ̂),
+
+with normalized Gaussians φ_a(v) = (a/π)^{d/2} exp(−a v²), g = v1 − v2, and σ̂ running
+over the unit sphere S^{d−1}.  ``P`` is a polynomial in the dot products of the named
+vectors v1, v2, σ̂ (the post-collisional velocities v1', v2' are linear combinations of
+these, see :data:`V1P`, :data:`V2P`).  The dimension d may be the symbol :data:`d` or an
+integer >= 2.
+
+Method (exact):
+
+1. Change variables to G = (a1 v1 + a2 v2)/(a1 + a2) and g; then
+   a1 v1² + a2 v2² = A G² + b g² with A = a1 + a2, b = a1 a2/A (unit Jacobian), i.e.
+   G and g are independent isotropic Gaussians; v1 = G + (a2/A) g, v2 = G − (a1/A) g.
+2. For fixed g and σ̂ use the orthonormal frame ĝ, ê (the unit vector along the part of
+   σ̂ orthogonal to ĝ) and the remaining (d − 2)-dimensional subspace:
+   σ̂ = cosχ ĝ + sinχ ê,  G = G1 ĝ + G2 ê + G⊥.  Then
+   E[G1^{2k}] = E[G2^{2k}] = (2k−1)!!/(2A)^k,   E[|G⊥|^{2k}] = ((d−2)/2)_k / A^k.
+3. Hemisphere integral on S^{d−1} (measure sin^{d−2}χ dχ dΩ_{d−2}):
+   ∫dσ̂ Θ(cosχ) cos^k χ sin^{2m} χ = π^{(d−1)/2} Γ((k+1)/2) ((d−1)/2)_m / Γ((k+2m+d)/2).
+4. Radial moment of g:  E[|g|^p] = b^{−p/2} Γ((d+p)/2)/Γ(d/2).
+
+Every monomial of an integrand that is even in σ̂ (all physical ones) gives
+K_d · sqrt(1/a1 + 1/a2) · (rational function of a1, a2, d), with
+K_d = π^{(d−1)/2}/Γ(d/2).  Integrands odd in σ̂ give K_d · sqrt(π) · (rational).
+
+The moment of each monomial in the five basic dot products
+(v1·v1, v1·v2, v2·v2, v1·σ̂, v2·σ̂) is cached, so integrals sharing monomials are cheap.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Iterable, Mapping
+
+import sympy as sp
+
+__all__ = [
+    "d", "a1", "a2", "w1", "w2", "v1v1", "v1v2", "v2v2", "v1s", "v2s", "BASE_DOTS",
+    "Vec", "V1", "V2", "SIG", "G", "SG", "V1P", "V2P",
+    "K", "rf", "traceless_contract", "sonine_weight", "truncate",
+    "average", "average_parts", "to_numpy",
+]
+
+# ---------------------------------------------------------------------------------------
+# symbols
+# ---------------------------------------------------------------------------------------
+#: symbolic spatial dimension
+d = sp.Symbol("d", positive=True)
+#: Gaussian exponents of the v1 and v2 weights: φ_a(v) ∝ exp(−a v²); physically a = m/(2T)
+a1, a2 = sp.symbols("a1 a2", positive=True)
+#: collision-rule coefficients: v1' = v1 − w1 (σ̂·g) σ̂,  v2' = v2 + w2 (σ̂·g) σ̂
+#: (physically w1 = μ_ji (1+α_ij), w2 = μ_ij (1+α_ij))
+w1, w2 = sp.symbols("w1 w2", real=True)
+
+#: the five basic dot products (σ̂·σ̂ = 1)
+v1v1, v1v2, v2v2, v1s, v2s = sp.symbols("v1v1 v1v2 v2v2 v1s v2s", real=True)
+BASE_DOTS = (v1v1, v1v2, v2v2, v1s, v2s)
+
+_DOT = {
+    ("v1", "v1"): v1v1, ("v1", "v2"): v1v2, ("v2", "v1"): v1v2, ("v2", "v2"): v2v2,
+    ("v1", "s"): v1s, ("s", "v1"): v1s, ("v2", "s"): v2s, ("s", "v2"): v2s,
+    ("s", "s"): sp.Integer(1),
+}
+
+
+class Vec:
+    """A vector written as a linear combination of the named vectors v1, v2 and σ̂ ('s').
+
+    Coefficients are arbitrary sympy scalars (they may contain dot products, e.g. the
+    (σ̂·g) in v1').  ``a @ b`` (or ``a.dot(b)``) returns the scalar product as a
+    polynomial in the basic dot-product symbols :data:`BASE_DOTS`.
+
+    >>> (V1 - V2) @ (V1 - V2)
+    v1v1 - 2*v1v2 + v2v2
+    """
+
+    __slots__ = ("comps",)
+
+    def __init__(self, comps: Mapping[str, object]):
+        self.comps = {}
+        for k, v in comps.items():
+            if k not in ("v1", "v2", "s"):
+                raise ValueError(f"unknown basis vector {k!r}")
+            v = sp.sympify(v)
+            if v != 0:
+                self.comps[k] = v
+
+    def __add__(self, other: "Vec") -> "Vec":
+        out = dict(self.comps)
+        for k, v in other.comps.items():
+            out[k] = out.get(k, 0) + v
+        return Vec(out)
+
+    def __neg__(self) -> "Vec":
+        return Vec({k: -v for k, v in self.comps.items()})
+
+    def __sub__(self, other: "Vec") -> "Vec":
+        return self + (-other)
+
+    def __mul__(self, scalar) -> "Vec":
+        scalar = sp.sympify(scalar)
+        return Vec({k: scalar * v for k, v in self.comps.items()})
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, scalar) -> "Vec":
+        return self * (1 / sp.sympify(scalar))
+
+    def dot(self, other: "Vec") -> sp.Expr:
+        tot = sp.Integer(0)
+        for ka, ca in self.comps.items():
+            for kb, cb in other.comps.items():
+                tot += ca * cb * _DOT[(ka, kb)]
+        return sp.expand(tot)
+
+    __matmul__ = dot
+
+    def sq(self) -> sp.Expr:
+        """|self|²"""
+        return self.dot(self)
+
+    def __repr__(self) -> str:
+        return "Vec(" + " + ".join(f"({v})*{k}" for k, v in self.comps.items()) + ")"
+
+
+V1 = Vec({"v1": 1})
+V2 = Vec({"v2": 1})
+SIG = Vec({"s": 1})
+#: relative velocity g = v1 − v2
+G = V1 - V2
+#: σ̂·g
+SG = SIG @ G
+#: post-collisional velocities of the smooth inelastic hard-sphere rule
+V1P = V1 - w1 * SG * SIG
+V2P = V2 + w2 * SG * SIG
+
+
+def K(dim=d) -> sp.Expr:
+    """K_d = π^{(d−1)/2} / Γ(d/2)  (K_2 = √π, K_3 = 2√π)."""
+    dim = sp.sympify(dim)
+    return sp.pi ** ((dim - 1) / 2) / sp.gamma(dim / 2)
+
+
+def rf(x, n: int) -> sp.Expr:
+    """Rising factorial (x)_n = x (x+1) ... (x+n−1) as an explicit product (n >= 0)."""
+    out = sp.Integer(1)
+    for i in range(n):
+        out *= (x + i)
+    return out
+
+
+def _gamma_shift(x, n: int) -> sp.Expr:
+    """Γ(x + n)/Γ(x) for integer n (either sign), as a rational function of x."""
+    if n >= 0:
+        return rf(x, n)
+    return 1 / rf(x + n, -n)
+
+
+def traceless_contract(a: Vec, b: Vec, dim=d) -> sp.Expr:
+    """R(a):R(b) with R(a) = a a − a² I/d, i.e. (a·b)² − a² b²/d."""
+    return sp.expand((a @ b) ** 2 - (a @ a) * (b @ b) / dim)
+
+
+def sonine_weight(c, y, dim=d) -> sp.Expr:
+    """1 + (c/4)(y² − (d+2) y + d(d+2)/4): the reference distribution is φ × this."""
+    return 1 + c / 4 * (y ** 2 - (dim + 2) * y + dim * (dim + 2) / sp.Integer(4))
+
+
+def truncate(expr, params: Iterable[sp.Symbol], order: int = 1) -> sp.Expr:
+    """Drop all terms of total degree > ``order`` in ``params`` (e.g. c_i c_j, c_i²)."""
+    params = tuple(params)
+    if not params:
+        return expr
+    eps = sp.Dummy("eps")
+    e = sp.expand(sp.sympify(expr).subs({p: eps * p for p in params}, simultaneous=True))
+    poly = sp.Poly(e, eps)
+    out = sp.Integer(0)
+    for (k,), coeff in poly.terms():
+        if k <= order:
+            out += coeff
+    return out
+
+
+# ---------------------------------------------------------------------------------------
+# moments of monomials
+# ---------------------------------------------------------------------------------------
+_G1, _G2, _Q, _s, _c, _g = sp.symbols("G1 G2 Q s c g", real=True)
+_B1, _B2 = sp.symbols("B1 B2", positive=True)  # a1/A, a2/A
+
+
+def _coords():
+    """Basic dot products in the (ĝ, ê, ⊥) frame."""
+    x1 = _G1 + _B2 * _g      # ĝ-component of v1
+    y1 = _G1 - _B1 * _g      # ĝ-component of v2
+    perp = _G2 ** 2 + _Q     # |G2 ê + G⊥|²
+    return {
+        v1v1: x1 ** 2 + perp,
+        v1v2: x1 * y1 + perp,
+        v2v2: y1 ** 2 + perp,
+        v1s: x1 * _c + _G2 * _s,
+        v2s: y1 * _c + _G2 * _s,
+    }
+
+
+def _dfact_odd(n: int) -> int:
+    """(n−1)!! for even n >= 0 (moment E[x^n] of N(0,1))."""
+    out = 1
+    for i in range(n - 1, 0, -2):
+        out *= i
+    return out
+
+
+@lru_cache(maxsize=None)
+def _monomial_moment(monom: tuple, dim) -> tuple:
+    """Return (R_even, R_odd) with <monomial> = K_d [sqrt(1/a1+1/a2) R_even + sqrt(π) R_odd].
+
+    ``monom`` are the exponents of (v1v1, v1v2, v2v2, v1s, v2s).
+    """
+    coords = _coords()
+    expr = sp.Integer(1)
+    for sym, e in zip(BASE_DOTS, monom):
+        if e:
+            expr *= coords[sym] ** e
+    poly = sp.Poly(sp.expand(expr), _G1, _G2, _Q, _s, _c, _g)
+    A = a1 + a2
+    b = a1 * a2 / A
+    half = sp.Rational(1, 2)
+    r_even = sp.Integer(0)
+    r_odd = sp.Integer(0)
+    for (e1, e2, eq, es, ec, eg), coeff in poly.terms():
+        if e1 % 2 or e2 % 2:
+            continue  # odd Gaussian moments vanish
+        if es % 2:  # cannot happen: s only appears as G2*s
+            raise AssertionError("odd power of sin(chi) with even power of G2")
+        m = es // 2
+        k = ec + 1   # one extra cos from the weight (σ̂·g)
+        p = eg + 1   # one extra |g| from the weight (σ̂·g)
+        gauss = (sp.Integer(_dfact_odd(e1) * _dfact_odd(e2)) / (2 * A) ** ((e1 + e2) // 2)
+                 * rf((dim - 2) / 2, eq) / A ** eq)
+        # Γ((d+p)/2) / Γ((d+k+2m)/2): arguments differ by an integer (p ≡ k mod 2)
+        if (p - k) % 2:
+            raise AssertionError("parity mismatch between |g| and cos(chi) powers")
+        shift = _gamma_shift((dim + k + 2 * m) / 2, (p - k - 2 * m) // 2)
+        ang = rf((dim - 1) / 2, m) * shift
+        coeff = coeff.subs({_B1: a1 / A, _B2: a2 / A})
+        if k % 2:  # Γ((k+1)/2) = ((k−1)/2)! ; b^{−p/2} = b^{−1/2} b^{−(p−1)/2}
+            gk = sp.factorial((k - 1) // 2)
+            r_even += coeff * gauss * gk * ang * b ** (-(p - 1) // 2)
+        else:       # Γ((k+1)/2) = √π (k−1)!!/2^{k/2};  p even
+            gk = sp.Integer(_dfact_odd(k)) / 2 ** (k // 2)
+            r_odd += coeff * gauss * gk * ang * b ** (-(p // 2))
+    return sp.cancel(r_even), sp.cancel(r_odd)
+
+
+def average_parts(expr, dim=d) -> tuple:
+    """(R_even, R_odd) with <expr> = K_d [sqrt(1/a1+1/a2) R_even + sqrt(π) R_odd].
+
+    ``expr`` must be a polynomial in :data:`BASE_DOTS`; its coefficients may contain any
+    other symbols (a1, a2, w1, w2, d, c's, ...).
+    """
+    dim = sp.sympify(dim)
+    expr = sp.sympify(expr)
+    if dim != d:
+        expr = expr.subs(d, dim)
+    poly = sp.Poly(sp.expand(expr), *BASE_DOTS)
+    r_even = sp.Integer(0)
+    r_odd = sp.Integer(0)
+    for monom, coeff in poly.terms():
+        me, mo = _monomial_moment(tuple(monom), dim)
+        if me != 0:
+            r_even += coeff * me
+        if mo != 0:
+            r_odd += coeff * mo
+    return sp.cancel(r_even), sp.cancel(r_odd)
+
+
+def average(expr, dim=d) -> sp.Expr:
+    """The collision average <expr> (see module docstring) as a sympy expression.
+
+    >>> sp.simplify(average(SG**2, 3) / (sp.sqrt(1/a1 + 1/a2)**3))   # <(σ̂·g)^3> = K_d b^{-3/2}
+    2*sqrt(pi)
+    """
+    dim = sp.sympify(dim)
+    r_even, r_odd = average_parts(expr, dim)
+    return K(dim) * (sp.sqrt(1 / a1 + 1 / a2) * r_even + sp.sqrt(sp.pi) * r_odd)
+
+
+def to_numpy(expr, params: Mapping[sp.Symbol, float] | None = None):
+    """Lambdify a polynomial in the basic dot products into f(v1, v2, s) on numpy arrays.
+
+    ``v1, v2, s`` are arrays of shape (N, dim); ``params`` substitutes numbers for all
+    other symbols first.  Used to Monte-Carlo the *same* integrand that the engine
+    integrates (see check_numeric.py).
+    """
+    import numpy as np
+
+    e = sp.sympify(expr)
+    if params:
+        e = e.subs(dict(params))
+    f = sp.lambdify(BASE_DOTS, e, "numpy")
+
+    def func(v1, v2, s):
+        dots = (np.einsum("ij,ij->i", v1, v1), np.einsum("ij,ij->i", v1, v2),
+                np.einsum("ij,ij->i", v2, v2), np.einsum("ij,ij->i", v1, s),
+                np.einsum("ij,ij->i", v2, s))
+        out = f(*dots)
+        return np.broadcast_to(out, dots[0].shape).astype(float)
+
+    return func
