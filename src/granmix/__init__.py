@@ -11,6 +11,7 @@ The main entry point is :func:`granmix.evaluate`; the physics is organised as
 ``stability`` (analyses) → ``figures``, ``cli`` (presentation).
 """
 
+from . import status
 from .api import INPUT_NAMES, OUTPUT_NAMES, Approximation, evaluate
 
 __all__ = ["evaluate", "Approximation", "INPUT_NAMES", "OUTPUT_NAMES", "__version__"]

@@ -32,13 +32,15 @@ from .collision import (
     viscosity_frequency_self,
 )
 from .hcs import (
-    cumulant_equation_coefficients,
-    partial_cooling_rates,
+    cooling_rates_from_theta,
+    cumulant_coefficients_from_theta,
+    cumulants_from_coefficients,
     species_temperature_ratios,
+    temperature_ratio_condition,
     theta_parameters,
 )
 from .onsager import onsager_p, onsager_q, onsager_r
-from .parameters import mass_fractions, size_factors
+from .parameters import cross_section_power, mass_fractions, size_factors
 from .transport import (
     dufour_coefficient,
     heat_flux_combination,
@@ -71,38 +73,41 @@ _H = 1e-30  # complex step
 _SQRT_PI = math.sqrt(math.pi)
 
 
-@numba.njit(cache=True)
-def _cumulants(gamma, x1, mu, om, a11, a22, a12, d):
-    A1, B1, C1, A2, B2, C2 = cumulant_equation_coefficients(gamma, x1, mu, om, a11, a22, a12, d)
-    det = B1 * B2 - C1 * C2
-    return (C1 * A2 - A1 * B2) / det, (C2 * A1 - A2 * B1) / det, det
-
-
-@numba.njit(cache=True)
-def _residual(s, x1, mu, om, a11, a22, a12, d, cum):
-    """zeta1* - zeta2* at gamma = exp(s) (cumulants solved at that gamma if ``cum``)."""
-    gamma = math.exp(s)
-    c1 = 0.0
-    c2 = 0.0
-    if cum:
-        c1, c2, _ = _cumulants(gamma, x1, mu, om, a11, a22, a12, d)
-    z1, z2 = partial_cooling_rates(gamma, x1, mu, om, a11, a22, a12, c1, c2, d)
-    return z1 - z2
-
-
-@numba.njit(cache=True)
-def _residual_complex(gamma, x1, mu, om, a11, a22, a12, d, cum):
-    zero = gamma * 0.0
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _hcs_values(gamma, x1, prm, cum):
+    """(zeta1, zeta2, gamma1, gamma2, c1, c2, cumulant det) at (possibly complex) gamma, x1."""
+    mu, s11, s22, mu12, mu21, a11, a22, a12, d = prm
+    g1, g2 = species_temperature_ratios(gamma, x1)
+    t1, t2 = theta_parameters(g1, g2, mu12, mu21)
+    zero = gamma * 0.0 + x1 * 0.0
     c1 = zero
     c2 = zero
+    det = zero + 1.0
     if cum:
-        c1, c2, _ = _cumulants(gamma, x1, mu, om, a11, a22, a12, d)
-    z1, z2 = partial_cooling_rates(gamma, x1, mu, om, a11, a22, a12, c1, c2, d)
+        c1, c2, det = cumulants_from_coefficients(
+            *cumulant_coefficients_from_theta(t1, t2, x1, s11, s22, mu12, mu21, a11, a22, a12, d)
+        )
+    z1, z2 = cooling_rates_from_theta(t1, t2, x1, s11, s22, mu12, mu21, a11, a22, a12, c1, c2, d)
+    return z1, z2, g1, g2, c1, c2, det
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _residual(s, x1, prm, cum):
+    """Sign-faithful residual of zeta1* = zeta2* at gamma = exp(s).
+
+    Maxwellian states use the reduced condition (two square roots); with cumulants the
+    full zeta1* - zeta2* with c_i solved at that gamma.
+    """
+    gamma = math.exp(s)
+    if not cum:
+        mu, s11, s22, mu12, mu21, a11, a22, a12, d = prm
+        return temperature_ratio_condition(gamma, x1, s11, s22, mu12, mu21, a11, a22, a12)
+    z1, z2, _, _, _, _, _ = _hcs_values(gamma, x1, prm, True)
     return z1 - z2
 
 
-@numba.njit(cache=True)
-def _brent(xa, xb, fa, fb, x1, mu, om, a11, a22, a12, d, cum):
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _brent(xa, xb, fa, fb, x1, prm, cum):
     """Brent's method (as scipy.optimize.brentq) for _residual on the bracket [xa, xb]."""
     xtol = 1e-14
     rtol = 4.0 * 2.220446049250313e-16
@@ -156,18 +161,18 @@ def _brent(xa, xb, fa, fb, x1, mu, om, a11, a22, a12, d, cum):
             xcur += delta
         else:
             xcur -= delta
-        fcur = _residual(xcur, x1, mu, om, a11, a22, a12, d, cum)
+        fcur = _residual(xcur, x1, prm, cum)
     return xcur, False
 
 
-@numba.njit(cache=True)
-def _solve_log_gamma(s0, step, x1, mu, om, a11, a22, a12, d, cum):
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _solve_log_gamma(s0, step, x1, prm, cum):
     """Bracket the root of zeta1* = zeta2* in s = ln(gamma) around s0, then Brent.
 
     zeta1* - zeta2* -> -inf as gamma -> 0 and +inf as gamma -> inf, so the outward
     search (doubling steps) always terminates for physical inputs.
     """
-    f0 = _residual(s0, x1, mu, om, a11, a22, a12, d, cum)
+    f0 = _residual(s0, x1, prm, cum)
     if f0 == 0.0:
         return s0, True
     direction = -1.0 if f0 > 0.0 else 1.0
@@ -176,13 +181,13 @@ def _solve_log_gamma(s0, step, x1, mu, om, a11, a22, a12, d, cum):
     h = step
     for _ in range(60):
         b = a + direction * h
-        fb = _residual(b, x1, mu, om, a11, a22, a12, d, cum)
+        fb = _residual(b, x1, prm, cum)
         if not math.isfinite(fb):
             return math.nan, False
         if (fb < 0.0) != (fa < 0.0) or fb == 0.0:
             if b < a:
-                return _brent(b, a, fb, fa, x1, mu, om, a11, a22, a12, d, cum)
-            return _brent(a, b, fa, fb, x1, mu, om, a11, a22, a12, d, cum)
+                return _brent(b, a, fb, fa, x1, prm, cum)
+            return _brent(a, b, fa, fb, x1, prm, cum)
         a = b
         fa = fb
         h *= 2.0
@@ -191,68 +196,62 @@ def _solve_log_gamma(s0, step, x1, mu, om, a11, a22, a12, d, cum):
     return math.nan, False
 
 
-@numba.njit(cache=True)
-def _hcs_complex(gamma, x1, mu, om, a11, a22, a12, d, cum, equip):
-    """(zeta*, gamma1, gamma2, c1, c2, x1 g1^2 c1, x2 g2^2 c2) for (possibly complex) inputs."""
-    zero = gamma * 0.0 + x1 * 0.0
-    c1 = zero
-    c2 = zero
-    if cum:
-        c1, c2, _ = _cumulants(gamma, x1, mu, om, a11, a22, a12, d)
-    z1, z2 = partial_cooling_rates(gamma, x1, mu, om, a11, a22, a12, c1, c2, d)
-    g1, g2 = species_temperature_ratios(gamma, x1)
-    x2 = 1.0 - x1
-    if equip:
-        zeta = x1 * z1 + x2 * z2
-    else:
-        zeta = z1
-    return zeta, g1, g2, c1, c2, x1 * g1 * g1 * c1, x2 * g2 * g2 * c2
-
-
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
 def _point(inp, d, cum, equip, out):
     """Evaluate one state point; fill ``out`` and return the status bitmask."""
     mu, om, x1, a11, a22, a12, m2, sig2, n, T = (
         inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], inp[6], inp[7], inp[8], inp[9]
     )
     status = 0
+    x2 = 1.0 - x1
+    mu12, mu21 = mass_fractions(mu)
+    s11, s22 = size_factors(om, d)
+    prm = (mu, s11, s22, mu12, mu21, a11, a22, a12, d)
     # ---- temperature ratio ---------------------------------------------------------------
     if equip:
         gamma = 1.0
-        dgamma = 0.0
     else:
-        s, ok = _solve_log_gamma(0.0, 0.25, x1, mu, om, a11, a22, a12, d, False)
+        s, ok = _solve_log_gamma(0.0, 0.25, x1, prm, False)
         if ok and cum:
-            s, ok = _solve_log_gamma(s, 0.02, x1, mu, om, a11, a22, a12, d, True)
+            s, ok = _solve_log_gamma(s, 0.02, x1, prm, True)
         if not ok or not math.isfinite(s):
             for k in range(_N_OUT):
                 out[k] = math.nan
             return st.GAMMA_UNSOLVED
         gamma = math.exp(s)
-        fg = _residual_complex(complex(gamma, _H), x1, mu, om, a11, a22, a12, d, cum).imag / _H
-        fx = _residual_complex(gamma, complex(x1, _H), mu, om, a11, a22, a12, d, cum).imag / _H
-        dgamma = -fx / fg
-    # ---- HCS values and exact x1-derivatives ----------------------------------------------
-    zc = _hcs_complex(complex(gamma, _H * dgamma), complex(x1, _H), mu, om, a11, a22, a12, d, cum, equip)
-    zeta = zc[0].real
-    g1 = zc[1].real
-    g2 = zc[2].real
-    c1 = zc[3].real
-    c2 = zc[4].real
-    dzeta = zc[0].imag / _H
-    dg1 = zc[1].imag / _H
-    dg2 = zc[2].imag / _H
-    dx1g1sq_c1 = zc[5].imag / _H
-    dx2g2sq_c2 = zc[6].imag / _H
+    # ---- HCS values and exact x1-derivatives (complex step + implicit differentiation) -----
+    bx = _hcs_values(gamma, complex(x1, _H), prm, cum)  # partial derivatives along x1
+    z1 = bx[0].real
+    z2 = bx[1].real
+    g1 = bx[2].real
+    g2 = bx[3].real
+    c1 = bx[4].real
+    c2 = bx[5].real
+    if equip:
+        dgamma = 0.0
+        zeta = x1 * z1 + x2 * z2
+        dzeta = (z1 - z2) + (x1 * bx[0].imag + x2 * bx[1].imag) / _H
+        dg1 = bx[2].imag / _H
+        dg2 = bx[3].imag / _H
+        dc1 = bx[4].imag / _H
+        dc2 = bx[5].imag / _H
+    else:
+        bg = _hcs_values(complex(gamma, _H), x1, prm, cum)  # partial derivatives along gamma
+        dgamma = -(bx[0].imag - bx[1].imag) / (bg[0].imag - bg[1].imag)
+        zeta = z1
+        dzeta = (bx[0].imag + dgamma * bg[0].imag) / _H
+        dg1 = (bx[2].imag + dgamma * bg[2].imag) / _H
+        dg2 = (bx[3].imag + dgamma * bg[3].imag) / _H
+        dc1 = (bx[4].imag + dgamma * bg[4].imag) / _H
+        dc2 = (bx[5].imag + dgamma * bg[5].imag) / _H
     dx1g1 = g1 + x1 * dg1
+    dx1g1sq_c1 = g1 * g1 * c1 + x1 * (2.0 * g1 * dg1 * c1 + g1 * g1 * dc1)
+    dx2g2sq_c2 = -g2 * g2 * c2 + x2 * (2.0 * g2 * dg2 * c2 + g2 * g2 * dc2)
     if cum:
         ylow = -16.0 / (d * (d + 2.0))
         yhigh = 8.0 / (d + 2.0)
         if c1 < ylow or c1 > yhigh or c2 < ylow or c2 > yhigh:
             status |= st.DISTRIBUTION_NEGATIVE
-    x2 = 1.0 - x1
-    mu12, mu21 = mass_fractions(mu)
-    s11, s22 = size_factors(om, d)
     t1, t2 = theta_parameters(g1, g2, mu12, mu21)
     # ---- mass flux (first Sonine) ---------------------------------------------------------
     nu = mass_collision_frequency(x1, mu12, mu21, a12, t1, t2, c1, c2, d)
@@ -294,7 +293,7 @@ def _point(inp, d, cum, equip, out):
     m1 = mu * m2
     sig12 = 0.5 * (om * sig2 + sig2)
     v0 = math.sqrt(2.0 * T * (m1 + m2) / (m1 * m2))
-    nu0 = _SQRT_PI * n * sig12 ** (d - 1.0) * v0
+    nu0 = _SQRT_PI * n * cross_section_power(sig12, d) * v0
     rho = n * (x1 * m1 + x2 * m2)
     p = n * T
     D = rho * T / (m1 * m2 * nu0) * ds
@@ -354,7 +353,7 @@ def _point(inp, d, cum, equip, out):
     return status
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
 def evaluate_batch(inputs, valid, d, cum, equip, out, status):
     """Evaluate every row of ``inputs`` (shape (N, 10)) whose ``valid`` flag is set."""
     for i in range(inputs.shape[0]):

@@ -66,7 +66,7 @@ def mass_collision_frequency(x1, mu12, mu21, alpha12, theta1, theta2, c1, c2, d)
     --------
     Elastic, equal species: :math:`\nu^* = 4/3`, so that :math:`D^* = 3/4` ...
 
-    >>> round(mass_collision_frequency(0.5, 0.5, 0.5, 1.0, 2.0, 2.0, 0.0, 0.0, 3), 12)
+    >>> round(float(mass_collision_frequency(0.5, 0.5, 0.5, 1.0, 2.0, 2.0, 0.0, 0.0, 3)), 12)
     1.333333333333
     """
     x2 = 1.0 - x1
@@ -151,12 +151,13 @@ def heat_frequency_self(x_i, x_j, s_ii, theta_i, theta_j, alpha_ii, alpha_ij, mu
 
     Examples
     --------
-    One elastic gas (any split into two equal "species"): :math:`\nu_{11} + \nu_{12}`
-    is the Chapman–Cowling value 2/3 of :math:`\nu_\kappa` in these units ...
+    One elastic gas split into two equal "species": :math:`\nu_{11} + \nu_{12}` is the
+    one-component :math:`\nu_\kappa = 2/3` (in units of :math:`nT/\eta_0`), i.e. 16/15 in
+    units of :math:`\nu_0`, whence :math:`\kappa = (75/64)\sqrt{T/\pi m}/\sigma^2`:
 
     >>> n11 = heat_frequency_self(0.5, 0.5, 1.0, 2.0, 2.0, 1.0, 1.0, 0.5, 0.0, 0.0, 3)
     >>> n12 = heat_frequency_cross(0.5, 0.5, 0.5, 1.0, 2.0, 2.0, 0.0, 3)
-    >>> round(n11 + n12, 12)
+    >>> round(float(n11 + n12), 12)
     1.066666666667
     """
     w = mu_ji * (1.0 + alpha_ij)
@@ -206,8 +207,8 @@ def heat_frequency_cross(x_j, mu_ij, mu_ji, alpha_ij, theta_i, theta_j, c_i, d):
 
     Examples
     --------
-    >>> round(heat_frequency_cross(0.5, 0.5, 0.5, 1.0, 2.0, 2.0, 0.0, 3), 12)
-    -0.266666666667
+    >>> round(float(heat_frequency_cross(0.5, 0.5, 0.5, 1.0, 2.0, 2.0, 0.0, 3)), 12)
+    -0.45
     """
     w = mu_ji * (1.0 + alpha_ij)
     t = theta_i / theta_j
@@ -292,10 +293,11 @@ def heat_mass_coupling(x_i, x_j, s_ii, mu_ij, mu_ji, alpha_ii, alpha_ij, theta_i
 
     Examples
     --------
-    Elastic mechanically equivalent species: the coupling vanishes.
+    Elastic mechanically equivalent species (the coupling that gives self-diffusion its
+    higher Sonine corrections), :math:`\tau_{12} = 2/(15x_1)`:
 
-    >>> abs(heat_mass_coupling(0.3, 0.7, 1.0, 0.5, 0.5, 1.0, 1.0, 2.0, 2.0, 0.0, 0.0, 3)) < 1e-14
-    True
+    >>> round(float(heat_mass_coupling(0.5, 0.5, 1.0, 0.5, 0.5, 1.0, 1.0, 2.0, 2.0, 0.0, 0.0, 3)), 12)
+    0.266666666667
     """
     pd = dimension_prefactor(d)
     t = theta_i / theta_j
@@ -346,7 +348,7 @@ def viscosity_frequency_self(x_i, x_j, s_ii, theta_i, theta_j, alpha_ii, alpha_i
 
     >>> l11 = viscosity_frequency_self(0.5, 0.5, 1.0, 2.0, 2.0, 1.0, 1.0, 0.5, 0.0, 0.0, 3)
     >>> l12 = viscosity_frequency_cross(0.5, 0.5, 0.5, 1.0, 2.0, 2.0, 0.0, 3)
-    >>> round(l11 + l12, 12)   # = 8/5, i.e. eta* = 1/(l11+l12) = 5/8
+    >>> round(float(l11 + l12), 12)   # = 8/5, i.e. eta nu0/(nT) = 1/(l11+l12) = 5/8
     1.6
     """
     pd = dimension_prefactor(d)
@@ -390,7 +392,7 @@ def viscosity_frequency_cross(x_j, mu_ij, mu_ji, alpha_ij, theta_i, theta_j, c_i
 
     Examples
     --------
-    >>> round(viscosity_frequency_cross(0.5, 0.5, 0.5, 1.0, 2.0, 2.0, 0.0, 3), 12)
+    >>> round(float(viscosity_frequency_cross(0.5, 0.5, 0.5, 1.0, 2.0, 2.0, 0.0, 3)), 12)
     -0.266666666667
     """
     pd = dimension_prefactor(d)

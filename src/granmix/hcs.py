@@ -36,7 +36,11 @@ __all__ = [
     "theta_parameters",
     "cooling_rate_self",
     "cooling_rate_cross",
+    "cooling_rates_from_theta",
     "partial_cooling_rates",
+    "temperature_ratio_condition",
+    "cumulant_coefficients_from_theta",
+    "cumulants_from_coefficients",
     "cumulant_equation_coefficients",
     "cumulants_for_gamma",
     "quasielastic_temperature_ratio",
@@ -141,10 +145,10 @@ def cooling_rate_self(x_i, s_ii, theta_i, alpha_ii, c_i, d):
 
     Examples
     --------
-    >>> round(cooling_rate_self(1.0, 1.0, 2.0, 0.8, 0.0, 3), 12)  # one-component gas
+    >>> round(float(cooling_rate_self(1.0, 1.0, 2.0, 0.8, 0.0, 3)), 12)  # one-component gas
     0.24
     """
-    pref = np.sqrt(2.0) * dimension_prefactor(d) / d
+    pref = 1.4142135623730951 * dimension_prefactor(d) / d
     return pref * x_i * s_ii / np.sqrt(theta_i) * (1.0 - alpha_ii * alpha_ii) * (1.0 + 3.0 * c_i / 32.0)
 
 
@@ -187,7 +191,7 @@ def cooling_rate_cross(x_j, mu_ji, alpha_ij, theta_i, theta_j, c_i, c_j, d):
 
     Examples
     --------
-    >>> round(cooling_rate_cross(1.0, 0.5, 0.8, 2.0, 2.0, 0.0, 0.0, 3), 12)
+    >>> round(float(cooling_rate_cross(1.0, 0.5, 0.8, 2.0, 2.0, 0.0, 0.0, 3)), 12)
     0.24
     """
     t = theta_i / theta_j
@@ -198,6 +202,50 @@ def cooling_rate_cross(x_j, mu_ji, alpha_ij, theta_i, theta_j, c_i, c_j, d):
         32.0 * u * su
     )
     return 4.0 * dimension_prefactor(d) / d * x_j * mu_ji * (1.0 + alpha_ij) / np.sqrt(theta_i) * body
+
+
+@jitable
+def cooling_rates_from_theta(theta1, theta2, x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12, c1, c2, d):
+    r"""Partial cooling rates :math:`\zeta_1^*, \zeta_2^*` from the :math:`\theta_i`.
+
+    :math:`\zeta_i^* = \zeta_{ii}^* + \zeta_{ij}^*` (:func:`cooling_rate_self`,
+    :func:`cooling_rate_cross`); the low-level form of :func:`partial_cooling_rates` for
+    callers that already hold the mass and size factors.
+
+    Parameters
+    ----------
+    theta1, theta2 : array_like
+        :math:`\theta_i`, dimensionless.
+    x1 : array_like
+        Mole fraction of species 1, dimensionless.
+    s11, s22 : array_like
+        :math:`(\sigma_i/\sigma_{12})^{d-1}`, dimensionless (:func:`~granmix.parameters.size_factors`).
+    mu12, mu21 : array_like
+        Mass fractions, dimensionless.
+    alpha11, alpha22, alpha12 : array_like
+        Restitution coefficients, dimensionless.
+    c1, c2 : array_like
+        Fourth cumulants, dimensionless.
+    d : int or float
+        Spatial dimension.
+
+    Returns
+    -------
+    zeta1, zeta2 : ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> [round(float(z), 12) for z in cooling_rates_from_theta(2.0, 2.0, 0.5, 1.0, 1.0, 0.5, 0.5,
+    ...                                                          0.8, 0.8, 0.8, 0.0, 0.0, 3)]
+    [0.24, 0.24]
+    """
+    x2 = 1.0 - x1
+    z1 = cooling_rate_self(x1, s11, theta1, alpha11, c1, d) + cooling_rate_cross(
+        x2, mu21, alpha12, theta1, theta2, c1, c2, d)
+    z2 = cooling_rate_self(x2, s22, theta2, alpha22, c2, d) + cooling_rate_cross(
+        x1, mu12, alpha12, theta2, theta1, c2, c1, d)
+    return z1, z2
 
 
 @jitable
@@ -238,17 +286,66 @@ def partial_cooling_rates(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, a
     Mechanically equivalent species at :math:`\gamma = 1` cool at the one-component rate
     :math:`\zeta^* = \tfrac23(1-\alpha^2)`:
 
-    >>> [round(z, 12) for z in partial_cooling_rates(1.0, 0.3, 1.0, 1.0, 0.8, 0.8, 0.8, 0.0, 0.0, 3)]
+    >>> [round(float(z), 12) for z in partial_cooling_rates(1.0, 0.3, 1.0, 1.0, 0.8, 0.8, 0.8, 0.0, 0.0, 3)]
     [0.24, 0.24]
     """
     mu12, mu21 = mass_fractions(mass_ratio)
     s11, s22 = size_factors(size_ratio, d)
-    x2 = 1.0 - x1
     g1, g2 = species_temperature_ratios(gamma, x1)
     t1, t2 = theta_parameters(g1, g2, mu12, mu21)
-    z1 = cooling_rate_self(x1, s11, t1, alpha11, c1, d) + cooling_rate_cross(x2, mu21, alpha12, t1, t2, c1, c2, d)
-    z2 = cooling_rate_self(x2, s22, t2, alpha22, c2, d) + cooling_rate_cross(x1, mu12, alpha12, t2, t1, c2, c1, d)
-    return z1, z2
+    return cooling_rates_from_theta(t1, t2, x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12, c1, c2, d)
+
+
+@jitable
+def temperature_ratio_condition(gamma, x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12):
+    r"""The HCS condition :math:`\zeta_1^* = \zeta_2^*` for Maxwellian states, reduced.
+
+    With :math:`c_i = 0`, :math:`\zeta_1^* - \zeta_2^* = (P_d/d)\sqrt{\gamma_2}\,G(\gamma)`,
+
+    .. math::
+
+        G(\gamma) = \sqrt2\big[x_1s_{11}\sqrt{\mu_{21}\gamma}(1-\alpha_{11}^2)
+        - x_2s_{22}\sqrt{\mu_{12}}(1-\alpha_{22}^2)\big]
+        + 4(1+\alpha_{12})\sqrt{\mu_{21}\gamma+\mu_{12}}\Big[x_2\mu_{21}\Big(1-\frac{w_{12}}{2}
+        \big(1+\frac{\mu}{\gamma}\big)\Big) - x_1\mu_{12}\Big(1-\frac{w_{21}}{2}
+        \big(1+\frac{\gamma}{\mu}\big)\Big)\Big],
+
+    :math:`w_{12} = \mu_{21}(1+\alpha_{12})`, :math:`w_{21} = \mu_{12}(1+\alpha_{12})`,
+    :math:`\mu = \mu_{12}/\mu_{21}`; it follows from Eq. (A2) with
+    :math:`\theta_1^{-1/2} = \sqrt{\mu_{21}\gamma\gamma_2}`,
+    :math:`\theta_2^{-1/2} = \sqrt{\mu_{12}\gamma_2}`, :math:`\theta_1/\theta_2 = \mu/\gamma`.
+    :math:`G` has the sign of :math:`\zeta_1^*-\zeta_2^*`, goes to :math:`-\infty` as
+    :math:`\gamma\to0` and :math:`+\infty` as :math:`\gamma\to\infty`, and costs two square
+    roots: the temperature-ratio solver brackets its root in :math:`\ln\gamma`.
+
+    Parameters
+    ----------
+    gamma : array_like
+        Trial :math:`T_1/T_2`, dimensionless, > 0.
+    x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12 : array_like
+        Dimensionless mixture parameters (see :func:`cooling_rates_from_theta`).
+
+    Returns
+    -------
+    ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    Equal species are in equipartition, :math:`G(1) = 0`:
+
+    >>> abs(float(temperature_ratio_condition(1.0, 0.3, 1.0, 1.0, 0.5, 0.5, 0.7, 0.7, 0.7))) < 1e-15
+    True
+    """
+    x2 = 1.0 - x1
+    mu = mu12 / mu21
+    w12 = mu21 * (1.0 + alpha12)
+    w21 = mu12 * (1.0 + alpha12)
+    sq2 = 1.4142135623730951
+    self_part = sq2 * (x1 * s11 * np.sqrt(mu21 * gamma) * (1.0 - alpha11 * alpha11)
+                       - x2 * s22 * np.sqrt(mu12) * (1.0 - alpha22 * alpha22))
+    cross = x2 * mu21 * (1.0 - 0.5 * w12 * (1.0 + mu / gamma)) - x1 * mu12 * (1.0 - 0.5 * w21 * (1.0 + gamma / mu))
+    return self_part + 4.0 * (1.0 + alpha12) * np.sqrt(mu21 * gamma + mu12) * cross
 
 
 @jitable
@@ -279,6 +376,73 @@ def _cumulant_cross(t, w, d):
     e1 = w * nn / (16.0 * t * t * st * u * u * su)
     e2 = 3.0 * w * (10.0 * wu**3 - 8.0 * wu * wu - 3.0 * wu - 2.0) / (16.0 * st * u * u * su)
     return e0, e1, e2
+
+
+@jitable
+def cumulant_coefficients_from_theta(theta1, theta2, x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12, d):
+    r"""Low-level form of :func:`cumulant_equation_coefficients` (from the :math:`\theta_i`).
+
+    Parameters
+    ----------
+    theta1, theta2, x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12 : array_like
+        Dimensionless (see :func:`cooling_rates_from_theta`).
+    d : int or float
+        Spatial dimension.
+
+    Returns
+    -------
+    A1, B1, C1, A2, B2, C2 : ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> A1, B1, C1, A2, B2, C2 = cumulant_coefficients_from_theta(2.0, 2.0, 0.5, 1.0, 1.0, 0.5, 0.5,
+    ...                                                            0.8, 0.8, 0.8, 3)
+    >>> bool(abs(A1 - A2) < 1e-15 and abs(B1 - B2) < 1e-15)
+    True
+    """
+    x2 = 1.0 - x1
+    f1 = 1.0 / (theta1 * theta1 * np.sqrt(theta1))
+    f2 = 1.0 / (theta2 * theta2 * np.sqrt(theta2))
+    a11, b11 = _cumulant_self(alpha11, d)
+    a22, b22 = _cumulant_self(alpha22, d)
+    e0, e1, e2 = _cumulant_cross(theta1 / theta2, mu21 * (1.0 + alpha12), d)
+    h0, h1, h2 = _cumulant_cross(theta2 / theta1, mu12 * (1.0 + alpha12), d)
+    A1 = x1 * s11 * f1 * a11 + x2 * f2 * e0
+    B1 = x1 * s11 * f1 * b11 + x2 * f2 * e1
+    C1 = x2 * f2 * e2
+    A2 = x2 * s22 * f2 * a22 + x1 * f1 * h0
+    B2 = x2 * s22 * f2 * b22 + x1 * f1 * h1
+    C2 = x1 * f1 * h2
+    return A1, B1, C1, A2, B2, C2
+
+
+@jitable
+def cumulants_from_coefficients(A1, B1, C1, A2, B2, C2):
+    r"""Solve :math:`A_1 + B_1c_1 + C_1c_2 = 0`, :math:`A_2 + B_2c_2 + C_2c_1 = 0`.
+
+    .. math::
+
+        c_1 = \frac{C_1A_2 - A_1B_2}{B_1B_2 - C_1C_2}, \qquad
+        c_2 = \frac{C_2A_1 - A_2B_1}{B_1B_2 - C_1C_2}
+
+    Parameters
+    ----------
+    A1, B1, C1, A2, B2, C2 : array_like
+        Coefficients (:func:`cumulant_equation_coefficients`), dimensionless.
+
+    Returns
+    -------
+    c1, c2, det : ndarray
+        The cumulants and the determinant :math:`B_1B_2 - C_1C_2`.
+
+    Examples
+    --------
+    >>> cumulants_from_coefficients(1.0, -2.0, 0.0, 1.0, -4.0, 0.0)
+    (0.5, 0.25, 8.0)
+    """
+    det = B1 * B2 - C1 * C2
+    return (C1 * A2 - A1 * B2) / det, (C2 * A1 - A2 * B1) / det, det
 
 
 @jitable
@@ -323,27 +487,14 @@ def cumulant_equation_coefficients(gamma, x1, mass_ratio, size_ratio, alpha11, a
     Examples
     --------
     >>> A1, B1, C1, A2, B2, C2 = cumulant_equation_coefficients(1.0, 0.5, 1.0, 1.0, 0.8, 0.8, 0.8, 3)
-    >>> round(-A1 / (B1 + C1), 10) == round(one_component_cumulant(0.8, 3), 10)
+    >>> bool(abs(-A1 / (B1 + C1) - one_component_cumulant(0.8, 3)) < 1e-14)
     True
     """
     mu12, mu21 = mass_fractions(mass_ratio)
     s11, s22 = size_factors(size_ratio, d)
-    x2 = 1.0 - x1
     g1, g2 = species_temperature_ratios(gamma, x1)
     t1, t2 = theta_parameters(g1, g2, mu12, mu21)
-    f1 = 1.0 / (t1 * t1 * np.sqrt(t1))
-    f2 = 1.0 / (t2 * t2 * np.sqrt(t2))
-    a11, b11 = _cumulant_self(alpha11, d)
-    a22, b22 = _cumulant_self(alpha22, d)
-    e0, e1, e2 = _cumulant_cross(t1 / t2, mu21 * (1.0 + alpha12), d)
-    h0, h1, h2 = _cumulant_cross(t2 / t1, mu12 * (1.0 + alpha12), d)
-    A1 = x1 * s11 * f1 * a11 + x2 * f2 * e0
-    B1 = x1 * s11 * f1 * b11 + x2 * f2 * e1
-    C1 = x2 * f2 * e2
-    A2 = x2 * s22 * f2 * a22 + x1 * f1 * h0
-    B2 = x2 * s22 * f2 * b22 + x1 * f1 * h1
-    C2 = x1 * f1 * h2
-    return A1, B1, C1, A2, B2, C2
+    return cumulant_coefficients_from_theta(t1, t2, x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12, d)
 
 
 @jitable
@@ -372,14 +523,12 @@ def cumulants_for_gamma(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alp
     Examples
     --------
     >>> c1, c2 = cumulants_for_gamma(1.0, 0.4, 1.0, 1.0, 0.8, 0.8, 0.8, 3)
-    >>> round(c1, 10), round(c2, 10)
-    (0.0226952, 0.0226952)
+    >>> round(float(c1), 10), round(float(c2), 10)  # = one_component_cumulant(0.8, 3)
+    (-0.0251544076, -0.0251544076)
     """
-    A1, B1, C1, A2, B2, C2 = cumulant_equation_coefficients(
-        gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12, d
-    )
-    det = B1 * B2 - C1 * C2
-    return (C1 * A2 - A1 * B2) / det, (C2 * A1 - A2 * B1) / det
+    coeffs = cumulant_equation_coefficients(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12, d)
+    c1, c2, _ = cumulants_from_coefficients(*coeffs)
+    return c1, c2
 
 
 @jitable
@@ -407,7 +556,7 @@ def one_component_cumulant(alpha, d):
     Examples
     --------
     >>> round(one_component_cumulant(0.8, 3), 10)
-    0.0226952
+    -0.0251544076
     """
     q = 9.0 + 24.0 * d + (8.0 * d - 41.0) * alpha + 30.0 * alpha * alpha * (1.0 - alpha)
     return 32.0 * (1.0 - alpha) * (1.0 - 2.0 * alpha * alpha) / q
@@ -441,7 +590,7 @@ def quasielastic_temperature_ratio(x1, mass_ratio, size_ratio, alpha11, alpha22,
 
     Examples
     --------
-    >>> round(quasielastic_temperature_ratio(0.5, 1.0, 1.0, 0.99, 0.99, 0.99), 12)
+    >>> round(float(quasielastic_temperature_ratio(0.5, 1.0, 1.0, 0.99, 0.99, 0.99)), 12)
     1.0
     """
     mu12, mu21 = mass_fractions(np.asarray(mass_ratio, dtype=float))

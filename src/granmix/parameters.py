@@ -19,6 +19,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba.extending import overload
 
 from ._jit import jitable
 
@@ -26,6 +27,7 @@ __all__ = [
     "mass_fractions",
     "size_factors",
     "dimension_prefactor",
+    "cross_section_power",
     "InputSpec",
     "INPUT_SPECS",
     "validate_scalar",
@@ -102,10 +104,45 @@ def size_factors(size_ratio, d):
     """
     r1 = 2.0 * size_ratio / (1.0 + size_ratio)
     r2 = 2.0 / (1.0 + size_ratio)
-    return r1 ** (d - 1.0), r2 ** (d - 1.0)
+    return cross_section_power(r1, d), cross_section_power(r2, d)
 
 
-@jitable
+def cross_section_power(length_ratio, d):
+    r"""The cross-section factor :math:`\ell^{\,d-1}` of a length ratio :math:`\ell`.
+
+    Parameters
+    ----------
+    length_ratio : array_like
+        Dimensionless, > 0.
+    d : int or float
+        Spatial dimension.
+
+    Returns
+    -------
+    ndarray
+        :math:`\ell^{d-1}`, dimensionless.
+
+    Examples
+    --------
+    >>> cross_section_power(3.0, 3), cross_section_power(3.0, 2)
+    (9.0, 3.0)
+    """
+    return length_ratio ** (d - 1.0)
+
+
+@overload(cross_section_power, jit_options={"cache": True})
+def _cross_section_power_jit(length_ratio, d):
+    # compiled version: no pow() call for the supported dimensions
+    def impl(length_ratio, d):
+        if d == 3.0:
+            return length_ratio * length_ratio
+        if d == 2.0:
+            return length_ratio
+        return length_ratio ** (d - 1.0)
+
+    return impl
+
+
 def dimension_prefactor(d):
     r"""Angular factor :math:`P_d = \pi^{(d-2)/2}/\Gamma(d/2)` of the collision integrals.
 
@@ -130,6 +167,19 @@ def dimension_prefactor(d):
     (2.0, 1.0)
     """
     return math.pi ** ((d - 2.0) / 2.0) / math.gamma(d / 2.0)
+
+
+@overload(dimension_prefactor, jit_options={"cache": True})
+def _dimension_prefactor_jit(d):
+    # compiled version: the two supported dimensions without pow/gamma calls
+    def impl(d):
+        if d == 3.0:
+            return 2.0
+        if d == 2.0:
+            return 1.0
+        return math.pi ** ((d - 2.0) / 2.0) / math.gamma(d / 2.0)
+
+    return impl
 
 
 # ----------------------------------------------------------------------------------------

@@ -69,15 +69,28 @@ def describe(code) -> np.ndarray | str:
     >>> describe(0)
     'ok'
     >>> describe(np.array([0, 1]))
-    array(['ok', 'invalid_input'], dtype='<U13')
+    array(['ok', 'invalid_input'], dtype=object)
     """
     arr = np.asarray(code)
     if arr.ndim == 0:
         n = names(int(arr))
         return "|".join(n) if n else "ok"
-    uniq, inverse = np.unique(arr.ravel(), return_inverse=True)
+    flat = arr.ravel().astype(np.int64)
+    if flat.size and 0 <= flat.min() and flat.max() < _TABLE_SIZE:
+        return _text_table()[flat].reshape(arr.shape)
+    uniq, inverse = np.unique(flat, return_inverse=True)
     text = np.array([describe(int(c)) for c in uniq])
     return text[inverse].reshape(arr.shape)
+
+
+_TABLE_SIZE = 2 ** len(FLAGS)
+_TABLE = []
+
+
+def _text_table() -> np.ndarray:
+    if not _TABLE:
+        _TABLE.append(np.array([describe(c) for c in range(_TABLE_SIZE)], dtype=object))
+    return _TABLE[0]
 
 
 def flag_attrs() -> dict:

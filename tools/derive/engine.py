@@ -36,12 +36,14 @@ from functools import lru_cache
 from typing import Iterable, Mapping
 
 import sympy as sp
+from sympy.polys.domains import QQ
+from sympy.polys.rings import ring
 
 __all__ = [
     "d", "a1", "a2", "w1", "w2", "v1v1", "v1v2", "v2v2", "v1s", "v2s", "BASE_DOTS",
     "Vec", "V1", "V2", "SIG", "G", "SG", "V1P", "V2P",
     "K", "rf", "traceless_contract", "sonine_weight", "truncate",
-    "average", "average_parts", "to_numpy",
+    "average", "average_parts", "average_dicts", "dict_to_expr", "s1", "s2", "h", "to_numpy",
 ]
 
 # ---------------------------------------------------------------------------------------
@@ -185,24 +187,37 @@ def truncate(expr, params: Iterable[sp.Symbol], order: int = 1) -> sp.Expr:
 
 
 # ---------------------------------------------------------------------------------------
-# moments of monomials
+# moments of monomials (sparse polynomial arithmetic with sympy.polys.rings)
 # ---------------------------------------------------------------------------------------
-_G1, _G2, _Q, _s, _c, _g = sp.symbols("G1 G2 Q s c g", real=True)
-_B1, _B2 = sp.symbols("B1 B2", positive=True)  # a1/A, a2/A
+#: variables of the averaged results: s1 = 1/a1, s2 = 1/a2, h = 1/(s1 + s2)
+#: (so 1/A = s1 s2 h, a1/A = s2 h, a2/A = s1 h, 1/b = s1 + s2 = 1/h)
+s1, s2, h = sp.symbols("s1 s2 h", positive=True)
 
 
-def _coords():
-    """Basic dot products in the (ĝ, ê, ⊥) frame."""
-    x1 = _G1 + _B2 * _g      # ĝ-component of v1
-    y1 = _G1 - _B1 * _g      # ĝ-component of v2
-    perp = _G2 ** 2 + _Q     # |G2 ê + G⊥|²
-    return {
-        v1v1: x1 ** 2 + perp,
-        v1v2: x1 * y1 + perp,
-        v2v2: y1 ** 2 + perp,
-        v1s: x1 * _c + _G2 * _s,
-        v2s: y1 * _c + _G2 * _s,
-    }
+@lru_cache(maxsize=None)
+def _coord_ring():
+    """Basic dot products in the (ĝ, ê, ⊥) frame, as elements of QQ[G1,G2,Q,s,c,g,B1,B2]."""
+    R, G1, G2, Q, s, c, g, B1, B2 = ring("G1 G2 Q s c g B1 B2", QQ)
+    x1 = G1 + B2 * g         # ĝ-component of v1   (B2 = a2/A)
+    y1 = G1 - B1 * g         # ĝ-component of v2   (B1 = a1/A)
+    perp = G2 ** 2 + Q       # |G2 ê + G⊥|²
+    return R, (x1 ** 2 + perp, x1 * y1 + perp, y1 ** 2 + perp, x1 * c + G2 * s, y1 * c + G2 * s)
+
+
+@lru_cache(maxsize=None)
+def _coord_power(i: int, e: int):
+    R, coords = _coord_ring()
+    if e == 0:
+        return R.one
+    if e == 1:
+        return coords[i]
+    return _coord_power(i, e - 1) * coords[i]
+
+
+@lru_cache(maxsize=None)
+def _domain(dim):
+    """Coefficient field: QQ(d) for symbolic d, QQ for a number."""
+    return QQ.frac_field(d) if dim == d else QQ
 
 
 def _dfact_odd(n: int) -> int:
@@ -214,77 +229,138 @@ def _dfact_odd(n: int) -> int:
 
 
 @lru_cache(maxsize=None)
-def _monomial_moment(monom: tuple, dim) -> tuple:
-    """Return (R_even, R_odd) with <monomial> = K_d [sqrt(1/a1+1/a2) R_even + sqrt(π) R_odd].
+def _dim_factor(eq: int, m: int, k: int, p: int, dim):
+    """((d−2)/2)_eq ((d−1)/2)_m Γ((d+p)/2)/Γ((d+k+2m)/2) as an element of _domain(dim)."""
+    if (p - k) % 2:
+        raise AssertionError("parity mismatch between |g| and cos(chi) powers")
+    expr = (rf((dim - 2) / sp.Integer(2), eq) * rf((dim - 1) / sp.Integer(2), m)
+            * _gamma_shift((dim + k + 2 * m) / sp.Integer(2), (p - k - 2 * m) // 2))
+    return _domain(dim).from_sympy(sp.cancel(expr))
 
-    ``monom`` are the exponents of (v1v1, v1v2, v2v2, v1s, v2s).
+
+@lru_cache(maxsize=None)
+def _monomial_moment(monom: tuple, dim) -> tuple:
+    """Moments of v1v1^e0 v1v2^e1 v2v2^e2 v1s^e3 v2s^e4 (``monom`` = exponents).
+
+    Returns (even, odd): dicts {(n_s1, n_s2, n_h): coefficient in _domain(dim)} with
+    <monomial> = K_d [sqrt(s1+s2) Σ_even coeff s1^a s2^b h^c + sqrt(π) Σ_odd ...];
+    the exponent of h may be negative (h^{−1} = s1 + s2).
     """
-    coords = _coords()
-    expr = sp.Integer(1)
-    for sym, e in zip(BASE_DOTS, monom):
-        if e:
-            expr *= coords[sym] ** e
-    poly = sp.Poly(sp.expand(expr), _G1, _G2, _Q, _s, _c, _g)
-    A = a1 + a2
-    b = a1 * a2 / A
-    half = sp.Rational(1, 2)
-    r_even = sp.Integer(0)
-    r_odd = sp.Integer(0)
-    for (e1, e2, eq, es, ec, eg), coeff in poly.terms():
+    dom = _domain(dim)
+    prod = _coord_power(0, monom[0])
+    for i in range(1, 5):
+        if monom[i]:
+            prod = prod * _coord_power(i, monom[i])
+    even: dict = {}
+    odd: dict = {}
+    for (e1, e2, eq, es, ec, eg, eb1, eb2), coeff in prod.items():
         if e1 % 2 or e2 % 2:
             continue  # odd Gaussian moments vanish
         if es % 2:  # cannot happen: s only appears as G2*s
             raise AssertionError("odd power of sin(chi) with even power of G2")
         m = es // 2
-        k = ec + 1   # one extra cos from the weight (σ̂·g)
+        k = ec + 1   # one extra cos(chi) from the weight (σ̂·g)
         p = eg + 1   # one extra |g| from the weight (σ̂·g)
-        gauss = (sp.Integer(_dfact_odd(e1) * _dfact_odd(e2)) / (2 * A) ** ((e1 + e2) // 2)
-                 * rf((dim - 2) / 2, eq) / A ** eq)
-        # Γ((d+p)/2) / Γ((d+k+2m)/2): arguments differ by an integer (p ≡ k mod 2)
-        if (p - k) % 2:
-            raise AssertionError("parity mismatch between |g| and cos(chi) powers")
-        shift = _gamma_shift((dim + k + 2 * m) / 2, (p - k - 2 * m) // 2)
-        ang = rf((dim - 1) / 2, m) * shift
-        coeff = coeff.subs({_B1: a1 / A, _B2: a2 / A})
-        if k % 2:  # Γ((k+1)/2) = ((k−1)/2)! ; b^{−p/2} = b^{−1/2} b^{−(p−1)/2}
-            gk = sp.factorial((k - 1) // 2)
-            r_even += coeff * gauss * gk * ang * b ** (-(p - 1) // 2)
-        else:       # Γ((k+1)/2) = √π (k−1)!!/2^{k/2};  p even
-            gk = sp.Integer(_dfact_odd(k)) / 2 ** (k // 2)
-            r_odd += coeff * gauss * gk * ang * b ** (-(p // 2))
-    return sp.cancel(r_even), sp.cancel(r_odd)
+        nA = (e1 + e2) // 2 + eq     # powers of 1/A = s1 s2 h
+        num = sp.Rational(_dfact_odd(e1) * _dfact_odd(e2), 2 ** ((e1 + e2) // 2)) * coeff
+        if k % 2:   # Γ((k+1)/2) = ((k−1)/2)!  and  b^{−p/2} = sqrt(1/b) h^{−(p−1)/2}
+            num *= sp.factorial((k - 1) // 2)
+            key = (nA + eb2, nA + eb1, nA + eb1 + eb2 - (p - 1) // 2)
+            target = even
+        else:       # Γ((k+1)/2) = √π (k−1)!!/2^{k/2};  p even:  b^{−p/2} = h^{−p/2}
+            num *= sp.Rational(_dfact_odd(k), 2 ** (k // 2))
+            key = (nA + eb2, nA + eb1, nA + eb1 + eb2 - p // 2)
+            target = odd
+        val = dom.convert(num) * _dim_factor(eq, m, k, p, dim)
+        target[key] = target.get(key, dom.zero) + val
+    even = {k_: v for k_, v in even.items() if v}
+    odd = {k_: v for k_, v in odd.items() if v}
+    return even, odd
 
 
-def average_parts(expr, dim=d) -> tuple:
-    """(R_even, R_odd) with <expr> = K_d [sqrt(1/a1+1/a2) R_even + sqrt(π) R_odd].
+def _to_ring(expr, dim, params):
+    dom = _domain(dim)
+    R = ring(list(BASE_DOTS) + list(params), dom)[0]
+    return R, R.from_expr(expr)
 
-    ``expr`` must be a polynomial in :data:`BASE_DOTS`; its coefficients may contain any
-    other symbols (a1, a2, w1, w2, d, c's, ...).
+
+def average_dicts(expr, dim=d, truncate_in=(), order: int = 1):
+    """Core routine.  Returns (params, even, odd, domain) where even/odd are dicts
+    {param exponents + (n_s1, n_s2, n_h): coefficient} such that
+
+        <expr> = K_d [sqrt(s1+s2) Σ_even coeff Π params^e s1^a s2^b h^c + sqrt(π) Σ_odd ...],
+
+    s1 = 1/a1, s2 = 1/a2, h = 1/(s1+s2).  ``expr`` must be polynomial in
+    :data:`BASE_DOTS` and (Laurent-)polynomial in all other symbols except d, which may
+    enter rationally.  ``params`` may contain entries 1/x for symbols x with negative powers.
+    Terms of total degree > ``order`` in the symbols ``truncate_in`` are dropped.
     """
     dim = sp.sympify(dim)
     expr = sp.sympify(expr)
     if dim != d:
         expr = expr.subs(d, dim)
-    poly = sp.Poly(sp.expand(expr), *BASE_DOTS)
-    r_even = sp.Integer(0)
-    r_odd = sp.Integer(0)
-    for monom, coeff in poly.terms():
-        me, mo = _monomial_moment(tuple(monom), dim)
-        if me != 0:
-            r_even += coeff * me
-        if mo != 0:
-            r_odd += coeff * mo
-    return sp.cancel(r_even), sp.cancel(r_odd)
+    # negative integer powers of parameter symbols x -> powers of a new symbol standing for 1/x
+    inv = {}
+    for pw in expr.atoms(sp.Pow):
+        if (pw.base.is_Symbol and pw.base not in BASE_DOTS and pw.base != d
+                and pw.exp.is_Integer and pw.exp < 0 and pw.base not in inv):
+            inv[pw.base] = sp.Dummy("inv_" + pw.base.name, positive=True)
+    if inv:
+        expr = expr.replace(lambda e: e.is_Pow and e.base in inv and e.exp.is_Integer and e.exp < 0,
+                            lambda e: inv[e.base] ** (-e.exp))
+    params = tuple(sorted((expr.free_symbols - set(BASE_DOTS)) - {d}, key=lambda s_: s_.name))
+    _, poly = _to_ring(expr, dim, params)
+    back = {v: 1 / k for k, v in inv.items()}
+    tidx = [5 + params.index(t) for t in truncate_in if t in params]
+    dom = _domain(dim)
+    even: dict = {}
+    odd: dict = {}
+    for expv, coeff in poly.items():
+        if tidx and sum(expv[i] for i in tidx) > order:
+            continue
+        me, mo = _monomial_moment(tuple(expv[:5]), dim)
+        par = tuple(expv[5:])
+        for src, dst in ((me, even), (mo, odd)):
+            for key, val in src.items():
+                kk = par + key
+                dst[kk] = dst.get(kk, dom.zero) + coeff * val
+    even = {k_: v for k_, v in even.items() if v}
+    odd = {k_: v for k_, v in odd.items() if v}
+    params = tuple(back.get(p_, p_) for p_ in params)
+    return params, even, odd, dom
+
+
+def dict_to_expr(params, dct, dom) -> sp.Expr:
+    """Convert a dict from :func:`average_dicts` to a sympy expression in params, s1, s2, h."""
+    syms = tuple(params) + (s1, s2, h)
+    terms = []
+    for expv, coeff in dct.items():
+        mono = sp.Integer(1)
+        for sym, e in zip(syms, expv):
+            if e:
+                mono *= sym ** e
+        terms.append(dom.to_sympy(coeff) * mono)
+    return sp.Add(*terms)
+
+
+def average_parts(expr, dim=d, truncate_in=(), order: int = 1) -> tuple:
+    """(R_even, R_odd) with <expr> = K_d [sqrt(s1+s2) R_even + sqrt(π) R_odd], both as
+    sympy expressions in the other symbols and s1 = 1/a1, s2 = 1/a2, h = 1/(s1+s2)."""
+    params, even, odd, dom = average_dicts(expr, dim, truncate_in, order)
+    return dict_to_expr(params, even, dom), dict_to_expr(params, odd, dom)
 
 
 def average(expr, dim=d) -> sp.Expr:
-    """The collision average <expr> (see module docstring) as a sympy expression.
+    """The collision average <expr> (see module docstring), in terms of a1, a2.
 
-    >>> sp.simplify(average(SG**2, 3) / (sp.sqrt(1/a1 + 1/a2)**3))   # <(σ̂·g)^3> = K_d b^{-3/2}
+    >>> sp.simplify(average(SG**2, 3) / (sp.sqrt(1/a1 + 1/a2)**3))   # <|σ̂·g|^3> = K_d b^{-3/2}
     2*sqrt(pi)
     """
     dim = sp.sympify(dim)
     r_even, r_odd = average_parts(expr, dim)
+    sub = {s1: 1 / a1, s2: 1 / a2, h: a1 * a2 / (a1 + a2)}
+    r_even = sp.factor(r_even.subs(sub, simultaneous=True))
+    r_odd = sp.factor(r_odd.subs(sub, simultaneous=True))
     return K(dim) * (sp.sqrt(1 / a1 + 1 / a2) * r_even + sp.sqrt(sp.pi) * r_odd)
 
 

@@ -79,25 +79,37 @@ def collision_integral(integrand, pair: str = "ij", dim=d, linear: bool = True) 
     :data:`engine.V1`, :data:`engine.V2`, :data:`engine.V1P`, ...), and it must already
     contain the polynomial factors of F(v1)/φ_i(v1) and G(v2)/φ_j(v2) and the bracket
     [ψ(v1') − ψ(v1)] (contracted, for vector/tensor ψ).  The v1 Gaussian is at (m_i, T_i),
-    the v2 Gaussian at (m_j, T_j).
+    the v2 Gaussian at (m_j, T_j); w1, w2 are replaced by μ_ji(1+α_ij), μ_ij(1+α_ij).
+    With ``linear`` only terms of total degree <= 1 in (c_i, c_j) are kept.
     """
     _check_pair(pair)
     dim = sp.sympify(dim)
     expr = sp.sympify(integrand)
     if pair == "ii":
         expr = expr.subs(_SELF, simultaneous=True)
-    if dim != d:
-        expr = expr.subs(d, dim)
-    if linear:
-        expr = E.truncate(expr, (c_i, c_j), 1)
-    r_even, r_odd = E.average_parts(expr, dim)
-    if r_odd != 0:
+    cs = (c_i,) if pair == "ii" else (c_i, c_j)
+    params, even, odd, dom = E.average_dicts(expr, dim, cs if linear else (), 1)
+    if odd:
         raise ValueError("integrand is odd in sigma-hat; not a physical collision integral")
     mj, Tj, sig, alp = (m_i, T_i, sigma_ii, alpha_ii) if pair == "ii" else (m_j, T_j, sigma_ij, alpha_ij)
     nj = n_i if pair == "ii" else n_j
     sub = {E.a1: m_i / (2 * T_i), E.a2: mj / (2 * Tj),
+           E.s1: 2 * T_i / m_i, E.s2: 2 * Tj / mj, E.h: m_i * mj / (2 * (T_i * mj + Tj * m_i)),
            E.w1: mj * (1 + alp) / (m_i + mj), E.w2: m_i * (1 + alp) / (m_i + mj)}
-    rat = tidy(sp.cancel(r_even.subs(sub, simultaneous=True)))
+    # group by powers of the cumulants and simplify each coefficient separately
+    cidx = [params.index(c) for c in cs if c in params]
+    groups: dict = {}
+    for expv, coeff in even.items():
+        ckey = tuple(expv[i] for i in cidx)
+        groups.setdefault(ckey, {})[expv] = coeff
+    rat = sp.Integer(0)
+    for ckey, dct in sorted(groups.items()):
+        e = E.dict_to_expr(params, dct, dom)
+        mono = sp.Integer(1)
+        for i, k in zip(cidx, ckey):
+            mono *= params[i] ** k
+        e = sp.factor(sp.cancel((e / mono).subs(sub, simultaneous=True)))
+        rat += mono * e
     pref = E.K(dim) * n_i * nj * sig ** (dim - 1) * sp.sqrt(2 * T_i / m_i + 2 * Tj / mj)
     return pref * rat
 
@@ -105,13 +117,10 @@ def collision_integral(integrand, pair: str = "ij", dim=d, linear: bool = True) 
 # ---------------------------------------------------------------------------------------
 # building blocks
 # ---------------------------------------------------------------------------------------
-def _y(v: E.Vec, m, T):
-    return m * v.sq() / (2 * T)
-
-
-def _W(v: E.Vec, m, T, c, dim):
-    """Polynomial factor of the reference distribution: f/φ (times 1/n)."""
-    return E.sonine_weight(c, _y(v, m, T), dim)
+def _W(v: E.Vec, a, c, dim):
+    """Polynomial factor of the reference distribution, f/(n φ), with y = a V² and
+    a = m/(2T) the exponent of the Gaussian (engine.a1 for species i, engine.a2 for j)."""
+    return E.sonine_weight(c, a * v.sq(), dim)
 
 
 def _S(v: E.Vec, m, T, dim):
@@ -125,7 +134,7 @@ def _S(v: E.Vec, m, T, dim):
 def moment_integral(psi, pair: str = "ij", dim=d, linear: bool = True) -> sp.Expr:
     """∫dv1 ψ(v1) J_ij[f_i, f_j] for a scalar ψ given as a function ``psi(vec, dim)``."""
     dim = sp.sympify(dim)
-    integrand = (_W(E.V1, m_i, T_i, c_i, dim) * _W(E.V2, m_j, T_j, c_j, dim)
+    integrand = (_W(E.V1, E.a1, c_i, dim) * _W(E.V2, E.a2, c_j, dim)
                  * (psi(E.V1P, dim) - psi(E.V1, dim)))
     return collision_integral(integrand, pair, dim, linear)
 
@@ -191,13 +200,13 @@ def _contract(kind: str, a: E.Vec, b: E.Vec, mk, Tk, dim):
 def _first_integrand(kind, dim):
     # ∫ ψ ⊙ J_ij[f_iM X_i, f_j]: F = φ_i X_i(v1),  G = φ_j W_j(v2)
     return ((_contract(kind, E.V1P, E.V1, m_i, T_i, dim) - _contract(kind, E.V1, E.V1, m_i, T_i, dim))
-            * _W(E.V2, m_j, T_j, c_j, dim))
+            * _W(E.V2, E.a2, c_j, dim))
 
 
 def _second_integrand(kind, dim):
     # ∫ ψ ⊙ J_ij[f_i, f_jM X_j]: F = φ_i W_i(v1),  G = φ_j X_j(v2)
     return ((_contract(kind, E.V1P, E.V2, m_j, T_j, dim) - _contract(kind, E.V1, E.V2, m_j, T_j, dim))
-            * _W(E.V1, m_i, T_i, c_i, dim))
+            * _W(E.V1, E.a1, c_i, dim))
 
 
 @disk_cache

@@ -11,8 +11,9 @@ from ._params import MixtureParams, check_int
 
 __all__ = ["HomogeneousDSMC", "MomentumDriftError", "beta_d", "DRIFT_TOL"]
 
-#: tolerated relative momentum drift |sum m v| / sum m|v| (floating-point level)
-DRIFT_TOL = 1e-10
+#: tolerated change of the total momentum in one step, relative to the natural scale
+#: sqrt(M sum m v^2) of the system (floating-point level; observed ~1e-17)
+DRIFT_TOL = 1e-12
 
 
 class MomentumDriftError(AssertionError):

@@ -53,7 +53,7 @@ SERIES_COLS = (
     "v4_2",
     "pxy",        # P_xy / (n T) of the "system" (all particles, bath in tracer mode)
     "dlnT",       # -ln(E_after/E_before) from collisional dissipation in this step
-    "drift",      # |sum m v| / sqrt(M sum m v^2) after the step (system particles)
+    "drift",      # |P_after - P_before| / sqrt(M sum m v^2) in the step (system)
     "ncoll",      # accepted collisions in this step
     "ncand",      # candidates processed in this step
     "pdiag",      # (P_xx + P_yy) / (2 n T)
@@ -383,8 +383,8 @@ def advance(rs, v, n1, m, sigp, alpha, beta, volume, gmax, clock, nsteps, ds_tar
     Scaled time: ds = nu_pref * v0(T_sys) * dtau with v0 = v0fac * sqrt(T_sys),
     nu_pref = sqrt(pi) n sigma12^(d-1); the increment uses the logarithmic mean of
     v0 before/after the step (exact for exponential cooling inside the step).
-    Velocities are rescaled by 2 whenever T_sys < 1/4 (tracked positions are flushed
-    first; displacements are invariant under this rescaling, see docs).
+    Velocities are rescaled to T_sys = 1 whenever T_sys < 0.8 (tracked positions are
+    flushed first; displacements are invariant under this rescaling, see docs).
     Writes one row of ``series`` per step starting at ``row0``.  Returns the number
     of steps whose momentum drift exceeded ``drift_tol`` (0 if all fine).
     """
@@ -397,21 +397,37 @@ def advance(rs, v, n1, m, sigp, alpha, beta, volume, gmax, clock, nsteps, ds_tar
     msys = n2 * m[1] + (0.0 if tracer else n1 * m[0])
     moments(v, n1, m, tracer, mom)
     esys = 0.5 * mom[d]
+    pprev = mom[:d].copy()
+    ucm = np.zeros(d)
     nbad = 0
     for st in range(nsteps):
         tsys = 2.0 * esys / (nsys * d)
-        if tsys < 0.25:
+        if tsys < 0.8:
+            # rescale to T_sys = 1 and remove the residual centre-of-mass velocity
+            # of the system (pure round-off, which in scaled variables would grow as
+            # exp(zeta* s/2) since the k = 0 momentum mode is not damped while T
+            # decays).  The running bounds gmax were recorded at T_sys <= 1 and stay
+            # valid upper bounds, so they are not changed.
             if track:
                 flush_positions(v, n1, pos, tlast, clock[CLK_TAU])
+            fac = 1.0 / math.sqrt(tsys)
+            lo = n1 if tracer else 0
+            for k in range(d):
+                ucm[k] = mom[k] / msys
             for p in range(n):
-                for k in range(d):
-                    v[p, k] *= 2.0
-            for t in range(3):
-                gmax[t] *= 2.0
-            esys *= 4.0
-            tsys *= 4.0
+                if p >= lo:
+                    for k in range(d):
+                        v[p, k] = (v[p, k] - ucm[k]) * fac
+                else:
+                    for k in range(d):
+                        v[p, k] *= fac
             clock[CLK_NRESCALE] += 1
-            clock[CLK_LOGSCALE] += math.log(2.0)
+            clock[CLK_LOGSCALE] += math.log(fac)
+            moments(v, n1, m, tracer, mom)
+            esys = 0.5 * mom[d]
+            tsys = 2.0 * esys / (nsys * d)
+            for k in range(d):
+                pprev[k] = mom[k]
         v0b = v0fac * math.sqrt(tsys)
         dtau = ds_target / (nu_pref * v0b)
         ncand, ncoll, de = ntc_step(rs, v, n1, m, sigp, alpha, beta, volume, gmax, clock,
@@ -428,10 +444,12 @@ def advance(rs, v, n1, m, sigp, alpha, beta, volume, gmax, clock, nsteps, ds_tar
         ds = nu_pref * dtau * lm
         clock[CLK_S] += ds
         esys = e_after
+        # momentum change in this step relative to the natural scale
+        # sqrt(M_sys * sum m v^2) (which bounds |P|): exact conservation up to round-off
         drift = 0.0
         for k in range(d):
-            drift += mom[k] * mom[k]
-        # |P| relative to its natural scale sqrt(M_sys * sum m v^2) (>= |P|)
+            drift += (mom[k] - pprev[k]) ** 2
+            pprev[k] = mom[k]
         drift = math.sqrt(drift / (msys * mom[d]))
         if drift > clock[CLK_MAXDRIFT]:
             clock[CLK_MAXDRIFT] = drift

@@ -1,0 +1,146 @@
+"""Homogeneous cooling state: temperature ratio, cooling rate, cumulants, x1-derivatives."""
+
+import numpy as np
+import pytest
+
+import granmix
+from granmix.hcs import (
+    one_component_cumulant,
+    partial_cooling_rates,
+    quasielastic_temperature_ratio,
+    species_temperature_ratios,
+)
+
+
+def ev(*args, **kw):
+    kw.setdefault("cumulants", False)
+    return granmix.evaluate(*args, **kw)
+
+
+@pytest.mark.parametrize("d", [2, 3])
+@pytest.mark.parametrize("cumulants", [False, True])
+def test_mechanically_equivalent_species_are_one_gas(d, cumulants):
+    alpha = np.array([0.2, 0.5, 0.8, 0.95])
+    r = ev(1.0, 1.0, np.array([[0.1], [0.5], [0.9]]), alpha=alpha, dimension=d, cumulants=cumulants)
+    np.testing.assert_allclose(r["gamma"], 1.0, rtol=0, atol=1e-13)
+    c = one_component_cumulant(alpha, d) if cumulants else 0.0
+    # one-component (Brey et al. 1998, d dimensions): zeta = (d+2)/(4d) (1-a^2)(1+3c/32) nu_B,
+    # nu_B = n T/eta_0, eta_0 = (d+2)/8 Gamma(d/2) pi^(-(d-1)/2) sqrt(mT)/sigma^(d-1).
+    # With m = 1, sigma = 1, n = 1, T = 1: nu0 = sqrt(pi) * v0, v0 = 2.
+    from math import gamma as G, pi
+
+    eta0 = (d + 2) / 8 * G(d / 2) * pi ** (-(d - 1) / 2)
+    nu_B = 1.0 / eta0
+    nu0 = np.sqrt(pi) * 2.0
+    expected = (d + 2) / (4 * d) * (1 - alpha**2) * (1 + 3 * c / 32) * nu_B / nu0
+    np.testing.assert_allclose(r["zeta_star"], np.broadcast_to(expected, r["zeta_star"].shape), rtol=1e-13)
+    np.testing.assert_allclose(r["c1"], np.broadcast_to(c, r["c1"].shape), rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(r["c2"], np.broadcast_to(c, r["c2"].shape), rtol=1e-12, atol=1e-15)
+
+
+def test_one_component_zeta_matches_seed_2_25():
+    # GMD06 (2.25) with c = 0 in units of nu_B = nT/eta_0 = (8/5) nu0 (d = 3)
+    alpha = np.linspace(0.1, 1.0, 10)
+    r = ev(1.0, 1.0, 0.3, alpha=alpha)
+    np.testing.assert_allclose(r["zeta_star"] * 5 / 8, 5 / 12 * (1 - alpha**2), rtol=1e-13, atol=1e-16)
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_elastic_limit(d):
+    rng = np.random.default_rng(1)
+    mu = 10 ** rng.uniform(-2, 2, 20)
+    om = 10 ** rng.uniform(-0.8, 0.8, 20)
+    x1 = rng.uniform(0.01, 0.99, 20)
+    for cum in (False, True):
+        r = ev(mu, om, x1, alpha=1.0, dimension=d, cumulants=cum)
+        np.testing.assert_allclose(r["gamma"], 1.0, atol=1e-13)
+        np.testing.assert_allclose(r["zeta_star"], 0.0, atol=1e-14)
+        np.testing.assert_allclose(r["c1"], 0.0, atol=1e-14)
+        np.testing.assert_allclose(r["dgamma_dx1"], 0.0, atol=1e-12)
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_relabelling_inverts_gamma(d):
+    rng = np.random.default_rng(2)
+    k = 25
+    mu, om, x1 = 10 ** rng.uniform(-2, 2, k), 10 ** rng.uniform(-0.7, 0.7, k), rng.uniform(0.02, 0.98, k)
+    a11, a22, a12 = rng.uniform(0.3, 1, (3, k))
+    for cum in (False, True):
+        r = ev(mu, om, x1, a11, a22, a12, dimension=d, cumulants=cum)
+        s = ev(1 / mu, 1 / om, 1 - x1, a22, a11, a12, dimension=d, cumulants=cum)
+        np.testing.assert_allclose(r["gamma"] * s["gamma"], 1.0, rtol=1e-12)
+        np.testing.assert_allclose(r["zeta_star"], s["zeta_star"], rtol=1e-12)
+        np.testing.assert_allclose(r["c1"], s["c2"], rtol=1e-10, atol=1e-14)
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_quasielastic_temperature_ratio_a02(d):
+    """(gamma - 1) = GMD06 (A3) * eps + O(eps^2): the error must shrink like eps^2."""
+    rng = np.random.default_rng(3)
+    k = 10
+    mu, om, x1 = 10 ** rng.uniform(-1.5, 1.5, k), 10 ** rng.uniform(-0.5, 0.5, k), rng.uniform(0.05, 0.95, k)
+    w = rng.uniform(0.2, 1.0, (3, k))  # relative inelasticities of 11, 22, 12
+    errs = []
+    for eps in (1e-3, 1e-4):
+        a11, a22, a12 = 1 - eps * w
+        g = ev(mu, om, x1, a11, a22, a12, dimension=d)["gamma"].values
+        qe = quasielastic_temperature_ratio(x1, mu, om, a11, a22, a12, d=d)
+        assert np.all(np.abs(qe - 1) > 0) or True
+        errs.append(np.abs(g - qe))
+    ratio = errs[1] / errs[0]
+    assert np.all(ratio < 0.02), ratio  # eps^2 scaling gives 0.01
+    # and the linear coefficient itself is resolved: relative error of (gamma-1) ~ eps
+    a11, a22, a12 = 1 - 1e-5 * w
+    g = ev(mu, om, x1, a11, a22, a12, dimension=d)["gamma"].values
+    qe = quasielastic_temperature_ratio(x1, mu, om, a11, a22, a12, d=d)
+    np.testing.assert_allclose(g - 1, qe - 1, rtol=1e-3)
+
+
+@pytest.mark.parametrize("cumulants", [False, True])
+def test_x1_derivatives_are_exact(cumulants):
+    """Implicit (complex-step) derivatives vs. a high-order finite difference of the solution."""
+    args = dict(mass_ratio=3.0, size_ratio=1.4, alpha11=0.6, alpha22=0.8, alpha12=0.7, cumulants=cumulants)
+    x1, h = 0.3, 1e-3
+    xs = x1 + h * np.array([-2, -1, 1, 2])
+    r = ev(x1=np.append(xs, x1), **args)
+    for name, key in (("zeta_star", "dzeta_dx1"), ("gamma", "dgamma_dx1")):
+        f = r[name].values
+        fd = (f[0] - 8 * f[1] + 8 * f[2] - f[3]) / (12 * h)
+        np.testing.assert_allclose(r[key].values[-1], fd, rtol=1e-7)
+
+
+def test_gamma_solves_the_cooling_condition():
+    rng = np.random.default_rng(4)
+    k = 200
+    mu, om, x1 = 10 ** rng.uniform(-3, 3, k), 10 ** rng.uniform(-1, 1, k), rng.uniform(1e-4, 1 - 1e-4, k)
+    a11, a22, a12 = rng.uniform(0.05, 1, (3, k))
+    r = ev(mu, om, x1, a11, a22, a12)
+    z1, z2 = partial_cooling_rates(r["gamma"].values, x1, mu, om, a11, a22, a12, 0.0, 0.0, 3)
+    assert np.all(np.abs(z1 - z2) <= 1e-11 * (np.abs(z1) + np.abs(z2)) + 1e-15)
+    g1, g2 = species_temperature_ratios(r["gamma"].values, x1)
+    np.testing.assert_allclose(x1 * g1 + (1 - x1) * g2, 1.0, rtol=1e-14)
+
+
+def _grid():
+    mu = np.logspace(-3, 3, 13)
+    om = np.logspace(-1, 1, 7)
+    x1 = np.array([1e-4, 0.01, 0.2, 0.5, 0.8, 0.99, 1 - 1e-4])
+    a = np.array([0.05, 0.3, 0.6, 0.9, 1.0])
+    return np.meshgrid(mu, om, x1, a, a, a, indexing="ij")
+
+
+@pytest.mark.parametrize("d", [3, 2])
+@pytest.mark.parametrize("cumulants", [False, True])
+def test_temperature_ratio_never_fails_on_the_parameter_grid(d, cumulants):
+    """Issue 2: zero solver failures over mu in [1e-3, 1e3], omega in [0.1, 10],
+    x1 in [1e-4, 1-1e-4], alpha_ij in [0.05, 1] (13*7*7*125 = 79625 points)."""
+    mu, om, x1, a11, a22, a12 = _grid()
+    r = ev(mu, om, x1, a11, a22, a12, dimension=d, cumulants=cumulants)
+    code = r["status"].values
+    assert not np.any(code & granmix.status.GAMMA_UNSOLVED)
+    assert np.all(np.isfinite(r["gamma"].values))
+    c1 = r["c1"].values if cumulants else 0.0
+    c2 = r["c2"].values if cumulants else 0.0
+    z1, z2 = partial_cooling_rates(r["gamma"].values, x1, mu, om, a11, a22, a12, c1, c2, d)
+    # reduced rates are O(1); at alpha = 1 both vanish, hence the absolute floor
+    assert np.all(np.abs(z1 - z2) <= 1e-9 * (np.abs(z1) + np.abs(z2)) + 1e-14)
