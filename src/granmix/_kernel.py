@@ -39,7 +39,20 @@ from .hcs import (
     temperature_ratio_condition,
     theta_parameters,
 )
-from .onsager import onsager_p, onsager_q, onsager_r
+from .onsager import (
+    onsager_dufour_violation,
+    onsager_p,
+    onsager_q,
+    onsager_r,
+    pressure_coefficient_cp,
+    pressure_coefficient_cp_prime,
+)
+from .stability import (
+    characteristic_coefficients,
+    hurwitz_margins,
+    longitudinal_matrix_entries,
+    transverse_critical_wavenumber,
+)
 from .parameters import cross_section_power, mass_fractions, size_factors
 from .transport import (
     dufour_coefficient,
@@ -63,7 +76,8 @@ OUTPUTS = (
     "D_star", "Dp_star", "Dprime_star", "Dpp_star", "L_star", "lambda_star", "eta_star",
     "kappa_T", "Lp_star",
     "D", "Dp", "Dprime", "Dpp", "L", "lambda", "eta", "kappa", "L_p",
-    "P", "Q", "R",
+    "P", "Q", "R", "P_full", "R_full",
+    "k_perp_c", "k_par_c",
     "dzeta_dx1", "dgamma_dx1",
 )
 _N_OUT = len(OUTPUTS)
@@ -194,6 +208,53 @@ def _solve_log_gamma(s0, step, x1, prm, cum):
         if abs(a) > 200.0:
             break
     return math.nan, False
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _stability_margin(k, ent):
+    """min of the Routh-Hurwitz quantities (> 0 iff every longitudinal mode decays)."""
+    a3, a2, a1, a0 = characteristic_coefficients(k, *ent)
+    h1, h2, h3, h4 = hurwitz_margins(a3, a2, a1, a0)
+    return min(min(h1, h2), min(h3, h4))
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _longitudinal_critical_k(ent, k_scale):
+    """Largest k with a growing longitudinal mode; (k, ok). ok = False: unstable at large k."""
+    k_hi = 4.0 * max(k_scale, 0.05)
+    for _ in range(8):  # stable well above the scale (otherwise: breakdown at large k)
+        if _stability_margin(k_hi, ent) > 0.0 and _stability_margin(2.0 * k_hi, ent) > 0.0 \
+                and _stability_margin(8.0 * k_hi, ent) > 0.0:
+            break
+        k_hi *= 8.0
+    else:
+        return math.nan, False
+    k_lo = k_hi
+    found = False
+    for _ in range(120):  # scan down to the last unstable wave number
+        k_lo *= 0.8
+        if _stability_margin(k_lo, ent) <= 0.0:
+            found = True
+            break
+        k_hi = k_lo
+        if k_lo < 1e-8:
+            break
+    if not found:
+        return 0.0, True
+    f_lo = _stability_margin(k_lo, ent)
+    f_hi = _stability_margin(k_hi, ent)
+    for _ in range(100):  # regula falsi / bisection (Illinois) on the continuous margin
+        k_mid = 0.5 * (k_lo + k_hi)
+        if abs(k_hi - k_lo) < 1e-13 * k_hi:
+            break
+        f_mid = _stability_margin(k_mid, ent)
+        if f_mid > 0.0:
+            k_hi = k_mid
+            f_hi = f_mid
+        else:
+            k_lo = k_mid
+            f_lo = f_mid
+    return 0.5 * (k_lo + k_hi), True
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
@@ -344,8 +405,25 @@ def _point(inp, d, cum, equip, out):
     out[25] = onsager_p(x1, mu, g1, g2, zeta, nu, ds, dps, d)
     out[26] = onsager_q(x1, mu, ds, dps)
     out[27] = onsager_r(mu, g1, g2, out[26])
-    out[28] = dzeta
-    out[29] = dgamma
+    # second-Sonine (full heat flux) Onsager measures: (4.10) and (4.12)
+    out[28] = onsager_dufour_violation(Dpp, D, Dpr, rho, n, T, m1, m2, x1, nu0, d)
+    cp = pressure_coefficient_cp(Dp, D, rho, p, m1, m2, x1, n)
+    out[29] = 2.0 / (d + 2.0) * (m1 + m2) * nu0 / T * pressure_coefficient_cp_prime(
+        L, Dpp, cp, T, p, rho, m1, m2, x1, n, d)
+    # ---- linear stability of the HCS ------------------------------------------------------
+    if zeta > 0.0:
+        k_perp = transverse_critical_wavenumber(zeta, out[13])
+        ent = longitudinal_matrix_entries(x1, mu, zeta, dzeta, ds, dprs, dps, out[10], out[11], out[12], out[13], d)
+        k_par, ok = _longitudinal_critical_k(ent, k_perp)
+        if not ok:
+            status |= st.STABILITY_UNBOUNDED
+    else:
+        k_perp = 0.0
+        k_par = 0.0
+    out[30] = k_perp
+    out[31] = k_par
+    out[32] = dzeta
+    out[33] = dgamma
     for k in range(_N_OUT):
         if not math.isfinite(out[k]):
             status |= st.NONFINITE

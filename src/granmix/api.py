@@ -54,7 +54,12 @@ OUTPUT_META: dict[str, tuple[str, str, str]] = {
     "L_p": ("heat-flow coefficient of grad p", _U_DP, "GMD06 (2.20)"),
     "P": ("Onsager violation P (first Sonine)", "1", "GMD06 (4.13)"),
     "Q": ("Onsager violation Q", "1", "GMD06 (4.14)"),
-    "R": ("Onsager violation R", "1", "GMD06 (4.15)"),
+    "R": ("Onsager violation R (first Sonine; corrected (4.15), erratum E7)", "1", "GMD06 (4.15)"),
+    "P_full": ("violation of L_1q = L_q1 with the second-Sonine D''", "1", "GMD06 (4.10)"),
+    "R_full": ("violation of C_p' = 0 with the second-Sonine heat flux, 2(m1+m2)nu0 C_p'/((d+2)T)",
+               "1", "GMD06 (4.9), (4.12)"),
+    "k_perp_c": ("critical wave number of the shear modes (units 1/l_H)", "1", "GMD06 (5.25)"),
+    "k_par_c": ("largest wave number of a growing longitudinal mode (units 1/l_H)", "1", "GMD06 Sec. V"),
     "dzeta_dx1": ("(d zeta*/d x1) at constant p, T", "1", "implicit differentiation of (A2)"),
     "dgamma_dx1": ("(d gamma/d x1) at constant p, T", "1", "implicit differentiation of (A2)"),
 }

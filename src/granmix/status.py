@@ -36,6 +36,8 @@ DISTRIBUTION_NEGATIVE = 512
 """A cumulant c_i is so large that the first-Sonine HCS distribution is negative somewhere."""
 NONFINITE = 1024
 """Some output is not finite."""
+STABILITY_UNBOUNDED = 2048
+"""A longitudinal mode still grows at large k (unphysical; k_par_c is NaN)."""
 
 FLAGS: dict[str, int] = {
     "invalid_input": INVALID_INPUT,
@@ -49,6 +51,7 @@ FLAGS: dict[str, int] = {
     "eta_nonpositive": ETA_NONPOSITIVE,
     "distribution_negative": DISTRIBUTION_NEGATIVE,
     "nonfinite": NONFINITE,
+    "stability_unbounded": STABILITY_UNBOUNDED,
 }
 
 

@@ -43,7 +43,8 @@ __all__ = [
     "d", "a1", "a2", "w1", "w2", "v1v1", "v1v2", "v2v2", "v1s", "v2s", "BASE_DOTS",
     "Vec", "V1", "V2", "SIG", "G", "SG", "V1P", "V2P",
     "K", "rf", "traceless_contract", "sonine_weight", "truncate",
-    "average", "average_parts", "average_dicts", "dict_to_expr", "s1", "s2", "h", "to_numpy",
+    "average", "average_parts", "average_dicts", "dict_to_expr", "rational_combine",
+    "s1", "s2", "h", "to_numpy",
 ]
 
 # ---------------------------------------------------------------------------------------
@@ -187,7 +188,7 @@ def truncate(expr, params: Iterable[sp.Symbol], order: int = 1) -> sp.Expr:
 
 
 # ---------------------------------------------------------------------------------------
-# moments of monomials (sparse polynomial arithmetic with sympy.polys.rings)
+# moments of monomials (sparse polynomial arithmetic, no rational-function gcds)
 # ---------------------------------------------------------------------------------------
 #: variables of the averaged results: s1 = 1/a1, s2 = 1/a2, h = 1/(s1 + s2)
 #: (so 1/A = s1 s2 h, a1/A = s2 h, a2/A = s1 h, 1/b = s1 + s2 = 1/h)
@@ -214,12 +215,6 @@ def _coord_power(i: int, e: int):
     return _coord_power(i, e - 1) * coords[i]
 
 
-@lru_cache(maxsize=None)
-def _domain(dim):
-    """Coefficient field: QQ(d) for symbolic d, QQ for a number."""
-    return QQ.frac_field(d) if dim == d else QQ
-
-
 def _dfact_odd(n: int) -> int:
     """(n−1)!! for even n >= 0 (moment E[x^n] of N(0,1))."""
     out = 1
@@ -228,25 +223,66 @@ def _dfact_odd(n: int) -> int:
     return out
 
 
+class _DimFactor:
+    """Products  2^{-n} Π_j (d + j)^{e_j}  for symbolic d (key = sorted ((j, e_j), ...)),
+    or plain rationals for a numeric dimension."""
+
+    def __init__(self, dim):
+        self.dim = dim
+        self.symbolic = dim == d
+
+    def make(self, linear_js: dict):
+        """linear_js: {j: exponent} for the factors (d + j); returns (rational, key)."""
+        if self.symbolic:
+            return QQ(1), tuple(sorted((j, e) for j, e in linear_js.items() if e))
+        val = QQ(1)
+        for j, e in linear_js.items():
+            x = QQ(int(self.dim) + j)
+            if x == 0:
+                if e > 0:
+                    return QQ(0), ()
+                raise ZeroDivisionError(f"factor d{j:+d} vanishes in the denominator")
+            val *= x ** e
+        return val, ()
+
+
 @lru_cache(maxsize=None)
 def _dim_factor(eq: int, m: int, k: int, p: int, dim):
-    """((d−2)/2)_eq ((d−1)/2)_m Γ((d+p)/2)/Γ((d+k+2m)/2) as an element of _domain(dim)."""
+    """((d−2)/2)_eq ((d−1)/2)_m Γ((d+p)/2)/Γ((d+k+2m)/2) -> (rational, dkey)."""
     if (p - k) % 2:
         raise AssertionError("parity mismatch between |g| and cos(chi) powers")
-    expr = (rf((dim - 2) / sp.Integer(2), eq) * rf((dim - 1) / sp.Integer(2), m)
-            * _gamma_shift((dim + k + 2 * m) / sp.Integer(2), (p - k - 2 * m) // 2))
-    return _domain(dim).from_sympy(sp.cancel(expr))
+    js: dict = {}
+    two = 0  # power of 1/2
+    for i in range(eq):                     # ((d−2)/2)_eq = Π (d − 2 + 2i)/2
+        js[2 * i - 2] = js.get(2 * i - 2, 0) + 1
+        two += 1
+    for i in range(m):                      # ((d−1)/2)_m = Π (d − 1 + 2i)/2
+        js[2 * i - 1] = js.get(2 * i - 1, 0) + 1
+        two += 1
+    n = (p - k - 2 * m) // 2                # Γ(x+n)/Γ(x), x = (d+k+2m)/2, x + n = (d+p)/2
+    if n >= 0:
+        for i in range(n):
+            jj = k + 2 * m + 2 * i
+            js[jj] = js.get(jj, 0) + 1
+            two += 1
+    else:
+        for i in range(-n):
+            jj = p + 2 * i
+            js[jj] = js.get(jj, 0) - 1
+            two -= 1
+    val, key = _DimFactor(dim).make(js)
+    return val / QQ(2) ** two if two >= 0 else val * QQ(2) ** (-two), key
 
 
 @lru_cache(maxsize=None)
 def _monomial_moment(monom: tuple, dim) -> tuple:
     """Moments of v1v1^e0 v1v2^e1 v2v2^e2 v1s^e3 v2s^e4 (``monom`` = exponents).
 
-    Returns (even, odd): dicts {(n_s1, n_s2, n_h): coefficient in _domain(dim)} with
-    <monomial> = K_d [sqrt(s1+s2) Σ_even coeff s1^a s2^b h^c + sqrt(π) Σ_odd ...];
-    the exponent of h may be negative (h^{−1} = s1 + s2).
+    Returns (even, odd): dicts {(n_s1, n_s2, n_h, dkey): rational} with
+    <monomial> = K_d [sqrt(s1+s2) Σ_even r s1^a s2^b h^c D + sqrt(π) Σ_odd ...], where
+    D = Π_j (d + j)^{e_j} for dkey = ((j, e_j), ...) (empty for numeric d); the exponent
+    of h may be negative (h^{−1} = s1 + s2).
     """
-    dom = _domain(dim)
     prod = _coord_power(0, monom[0])
     for i in range(1, 5):
         if monom[i]:
@@ -262,92 +298,194 @@ def _monomial_moment(monom: tuple, dim) -> tuple:
         k = ec + 1   # one extra cos(chi) from the weight (σ̂·g)
         p = eg + 1   # one extra |g| from the weight (σ̂·g)
         nA = (e1 + e2) // 2 + eq     # powers of 1/A = s1 s2 h
-        num = sp.Rational(_dfact_odd(e1) * _dfact_odd(e2), 2 ** ((e1 + e2) // 2)) * coeff
+        num = QQ(_dfact_odd(e1) * _dfact_odd(e2), 2 ** ((e1 + e2) // 2)) * coeff
         if k % 2:   # Γ((k+1)/2) = ((k−1)/2)!  and  b^{−p/2} = sqrt(1/b) h^{−(p−1)/2}
-            num *= sp.factorial((k - 1) // 2)
-            key = (nA + eb2, nA + eb1, nA + eb1 + eb2 - (p - 1) // 2)
+            num *= QQ(int(sp.factorial((k - 1) // 2)))
+            nh = nA + eb1 + eb2 - (p - 1) // 2
             target = even
         else:       # Γ((k+1)/2) = √π (k−1)!!/2^{k/2};  p even:  b^{−p/2} = h^{−p/2}
-            num *= sp.Rational(_dfact_odd(k), 2 ** (k // 2))
-            key = (nA + eb2, nA + eb1, nA + eb1 + eb2 - p // 2)
+            num *= QQ(_dfact_odd(k), 2 ** (k // 2))
+            nh = nA + eb1 + eb2 - p // 2
             target = odd
-        val = dom.convert(num) * _dim_factor(eq, m, k, p, dim)
-        target[key] = target.get(key, dom.zero) + val
+        val, dkey = _dim_factor(eq, m, k, p, dim)
+        if not val:
+            continue
+        key = (nA + eb2, nA + eb1, nh, dkey)
+        target[key] = target.get(key, QQ(0)) + num * val
     even = {k_: v for k_, v in even.items() if v}
     odd = {k_: v for k_, v in odd.items() if v}
     return even, odd
 
 
-def _to_ring(expr, dim, params):
-    dom = _domain(dim)
-    R = ring(list(BASE_DOTS) + list(params), dom)[0]
-    return R, R.from_expr(expr)
+def _laurent_terms(expr):
+    """Expr -> (symbols, {exponent tuple (may be negative): rational}) for an expression
+    that is polynomial in BASE_DOTS and Laurent-polynomial in every other symbol.
+    The first five symbols are always BASE_DOTS."""
+    expr = sp.sympify(expr)
+    inv = {}
+    for pw in expr.atoms(sp.Pow):
+        if (pw.base.is_Symbol and pw.base not in BASE_DOTS and pw.exp.is_Integer
+                and pw.exp < 0 and pw.base not in inv):
+            inv[pw.base] = sp.Dummy("inv_" + pw.base.name)
+    if inv:
+        expr = expr.replace(lambda e: e.is_Pow and e.base in inv and e.exp.is_Integer and e.exp < 0,
+                            lambda e: inv[e.base] ** (-e.exp))
+    free = expr.free_symbols - set(BASE_DOTS) - set(inv.values())
+    params = tuple(sorted(free | set(inv), key=lambda s_: s_.name))
+    gens = list(BASE_DOTS) + list(params) + [inv[p_] for p_ in params if p_ in inv]
+    R = ring(gens, QQ)[0]
+    try:
+        poly = R.from_expr(expr)
+    except ValueError as exc:
+        raise ValueError("integrand must be a (Laurent) polynomial in its symbols; "
+                         "factors like 1/(d+2) are not supported") from exc
+    npar = len(params)
+    inv_pos = {params.index(p_): 5 + npar + i
+               for i, p_ in enumerate([p_ for p_ in params if p_ in inv])}
+    out: dict = {}
+    for expv, coeff in poly.items():
+        ex = list(expv[:5 + npar])
+        for ip, pos in inv_pos.items():
+            ex[5 + ip] -= expv[pos]
+        key = tuple(ex)
+        out[key] = out.get(key, QQ(0)) + coeff
+    return tuple(BASE_DOTS) + params, {k_: v for k_, v in out.items() if v}
 
 
 def average_dicts(expr, dim=d, truncate_in=(), order: int = 1):
-    """Core routine.  Returns (params, even, odd, domain) where even/odd are dicts
-    {param exponents + (n_s1, n_s2, n_h): coefficient} such that
+    """Core routine.  Returns (params, even, odd) where even/odd are dicts
+    {(param exponents, n_s1, n_s2, n_h, dkey): rational} such that
 
-        <expr> = K_d [sqrt(s1+s2) Σ_even coeff Π params^e s1^a s2^b h^c + sqrt(π) Σ_odd ...],
+        <expr> = K_d [sqrt(s1+s2) Σ_even r Π params^e s1^a s2^b h^c Π_j (d+j)^{e_j}
+                      + sqrt(π) Σ_odd (...)],
 
-    s1 = 1/a1, s2 = 1/a2, h = 1/(s1+s2).  ``expr`` must be polynomial in
-    :data:`BASE_DOTS` and (Laurent-)polynomial in all other symbols except d, which may
-    enter rationally.  ``params`` may contain entries 1/x for symbols x with negative powers.
-    Terms of total degree > ``order`` in the symbols ``truncate_in`` are dropped.
+    s1 = 1/a1, s2 = 1/a2, h = 1/(s1+s2), dkey = ((j, e_j), ...).  ``expr`` must be
+    polynomial in :data:`BASE_DOTS` and Laurent-polynomial in all other symbols (including
+    d, for symbolic dimension).  Terms of total degree > ``order`` in the symbols
+    ``truncate_in`` are dropped before integration.
     """
     dim = sp.sympify(dim)
     expr = sp.sympify(expr)
     if dim != d:
         expr = expr.subs(d, dim)
-    # negative integer powers of parameter symbols x -> powers of a new symbol standing for 1/x
-    inv = {}
-    for pw in expr.atoms(sp.Pow):
-        if (pw.base.is_Symbol and pw.base not in BASE_DOTS and pw.base != d
-                and pw.exp.is_Integer and pw.exp < 0 and pw.base not in inv):
-            inv[pw.base] = sp.Dummy("inv_" + pw.base.name, positive=True)
-    if inv:
-        expr = expr.replace(lambda e: e.is_Pow and e.base in inv and e.exp.is_Integer and e.exp < 0,
-                            lambda e: inv[e.base] ** (-e.exp))
-    params = tuple(sorted((expr.free_symbols - set(BASE_DOTS)) - {d}, key=lambda s_: s_.name))
-    _, poly = _to_ring(expr, dim, params)
-    back = {v: 1 / k for k, v in inv.items()}
+    syms, terms = _laurent_terms(expr)
+    params = syms[5:]
     tidx = [5 + params.index(t) for t in truncate_in if t in params]
-    dom = _domain(dim)
     even: dict = {}
     odd: dict = {}
-    for expv, coeff in poly.items():
+    for expv, coeff in terms.items():
         if tidx and sum(expv[i] for i in tidx) > order:
             continue
         me, mo = _monomial_moment(tuple(expv[:5]), dim)
         par = tuple(expv[5:])
-        for src, dst in ((me, even), (mo, odd)):
-            for key, val in src.items():
-                kk = par + key
-                dst[kk] = dst.get(kk, dom.zero) + coeff * val
+        for srcd, dst in ((me, even), (mo, odd)):
+            for key, val in srcd.items():
+                kk = (par,) + key
+                dst[kk] = dst.get(kk, QQ(0)) + coeff * val
     even = {k_: v for k_, v in even.items() if v}
     odd = {k_: v for k_, v in odd.items() if v}
-    params = tuple(back.get(p_, p_) for p_ in params)
-    return params, even, odd, dom
+    return params, even, odd
 
 
-def dict_to_expr(params, dct, dom) -> sp.Expr:
-    """Convert a dict from :func:`average_dicts` to a sympy expression in params, s1, s2, h."""
-    syms = tuple(params) + (s1, s2, h)
+def dict_to_expr(params, dct) -> sp.Expr:
+    """Convert a dict from :func:`average_dicts` to a sympy expression in params, s1, s2, h, d."""
     terms = []
-    for expv, coeff in dct.items():
+    for (par, n1, n2, nh, dkey), coeff in dct.items():
         mono = sp.Integer(1)
-        for sym, e in zip(syms, expv):
+        for sym, e in zip(params, par):
             if e:
                 mono *= sym ** e
-        terms.append(dom.to_sympy(coeff) * mono)
+        mono *= s1 ** n1 * s2 ** n2 * h ** nh
+        for j, e in dkey:
+            mono *= (d + j) ** e
+        terms.append(QQ.to_sympy(coeff) * mono)
     return sp.Add(*terms)
+
+
+def rational_combine(params, dct, subs: dict, gens):
+    """Substitute rational expressions for all atoms of a dict from :func:`average_dicts`
+    and combine to a single fraction, using only polynomial arithmetic.
+
+    ``subs`` maps each parameter symbol and s1, s2, h to a rational expression in
+    ``gens`` (parameters missing from ``subs`` are kept, and must then be in ``gens``);
+    the factors (d + j) become polynomials in d (d must be in ``gens`` if it occurs).
+    Returns (numerator, denominator) as sympy expressions, with every factor of the
+    (fully factored) denominator cancelled from the numerator where possible.
+    """
+    P = ring(list(gens), QQ)[0]
+    atoms = list(params) + [s1, s2, h]
+    natoms = len(atoms)
+
+    def nd(expr):
+        num, den = sp.fraction(sp.together(sp.sympify(expr)))
+        return P.from_expr(sp.expand(num)), P.from_expr(sp.expand(den))
+
+    used = [any(key[0][a] for key in dct) for a in range(len(params))] + [True] * 3
+    ND = [nd(subs.get(a, a)) if u else (P.one, P.one) for a, u in zip(atoms, used)]
+    dlist = sorted({j for key in dct for j, _ in key[4]})
+    for j in dlist:
+        ND.append((P.from_expr(d + j), P.one))
+    dpos = {j: natoms + i for i, j in enumerate(dlist)}
+    nat = len(ND)
+
+    def full_exps(key):
+        par, n1, n2, nh, dkey = key
+        ex = list(par) + [n1, n2, nh] + [0] * len(dlist)
+        for j, e in dkey:
+            ex[dpos[j]] += e
+        return ex
+
+    items = [(full_exps(k_), v) for k_, v in dct.items()]
+    if not items:
+        return sp.Integer(0), sp.Integer(1)
+    emax = [max(0, max(ex[a] for ex, _ in items)) for a in range(nat)]
+    emin = [min(0, min(ex[a] for ex, _ in items)) for a in range(nat)]
+
+    cache: dict = {}
+
+    def pw(a, which, e):
+        if e == 0:
+            return P.one
+        key = (a, which, e)
+        if key not in cache:
+            cache[key] = ND[a][which] ** e
+        return cache[key]
+
+    num = P.zero
+    for ex, coeff in items:
+        t = P.ground_new(coeff)
+        for a in range(nat):
+            t = t * pw(a, 0, ex[a] - emin[a]) * pw(a, 1, emax[a] - ex[a])
+        num += t
+    # denominator as a list of irreducible factors with multiplicities
+    den_factors: dict = {}
+    const = QQ(1)
+    for a in range(nat):
+        for which, mult in ((1, emax[a]), (0, -emin[a])):
+            if mult == 0:
+                continue
+            c0, fl = ND[a][which].factor_list()
+            const *= c0 ** mult
+            for f, m in fl:
+                den_factors[f] = den_factors.get(f, 0) + m * mult
+    den = P.ground_new(const)
+    for f, mult in den_factors.items():
+        while mult > 0:
+            q, r = num.div(f)
+            if r:
+                break
+            num = q
+            mult -= 1
+        if mult:
+            den = den * f ** mult
+    return num.as_expr(), den.as_expr()
 
 
 def average_parts(expr, dim=d, truncate_in=(), order: int = 1) -> tuple:
     """(R_even, R_odd) with <expr> = K_d [sqrt(s1+s2) R_even + sqrt(π) R_odd], both as
-    sympy expressions in the other symbols and s1 = 1/a1, s2 = 1/a2, h = 1/(s1+s2)."""
-    params, even, odd, dom = average_dicts(expr, dim, truncate_in, order)
-    return dict_to_expr(params, even, dom), dict_to_expr(params, odd, dom)
+    sympy expressions in the other symbols, d, and s1 = 1/a1, s2 = 1/a2, h = 1/(s1+s2)."""
+    params, even, odd = average_dicts(expr, dim, truncate_in, order)
+    return dict_to_expr(params, even), dict_to_expr(params, odd)
 
 
 def average(expr, dim=d) -> sp.Expr:
@@ -357,11 +495,15 @@ def average(expr, dim=d) -> sp.Expr:
     2*sqrt(pi)
     """
     dim = sp.sympify(dim)
-    r_even, r_odd = average_parts(expr, dim)
+    params, even, odd = average_dicts(expr, dim)
     sub = {s1: 1 / a1, s2: 1 / a2, h: a1 * a2 / (a1 + a2)}
-    r_even = sp.factor(r_even.subs(sub, simultaneous=True))
-    r_odd = sp.factor(r_odd.subs(sub, simultaneous=True))
-    return K(dim) * (sp.sqrt(1 / a1 + 1 / a2) * r_even + sp.sqrt(sp.pi) * r_odd)
+    gens = sorted((set(params) | {a1, a2} | ({d} if dim == d else set())) - {s1, s2, h},
+                  key=lambda s_: s_.name)
+    out = []
+    for dct in (even, odd):
+        n_, d_ = rational_combine(params, dct, sub, gens)
+        out.append(sp.factor(n_) / sp.factor(d_))
+    return K(dim) * (sp.sqrt(1 / a1 + 1 / a2) * out[0] + sp.sqrt(sp.pi) * out[1])
 
 
 def to_numpy(expr, params: Mapping[sp.Symbol, float] | None = None):

@@ -88,7 +88,7 @@ def collision_integral(integrand, pair: str = "ij", dim=d, linear: bool = True) 
     if pair == "ii":
         expr = expr.subs(_SELF, simultaneous=True)
     cs = (c_i,) if pair == "ii" else (c_i, c_j)
-    params, even, odd, dom = E.average_dicts(expr, dim, cs if linear else (), 1)
+    params, even, odd = E.average_dicts(expr, dim, cs if linear else (), 1)
     if odd:
         raise ValueError("integrand is odd in sigma-hat; not a physical collision integral")
     mj, Tj, sig, alp = (m_i, T_i, sigma_ii, alpha_ii) if pair == "ii" else (m_j, T_j, sigma_ij, alpha_ij)
@@ -96,20 +96,23 @@ def collision_integral(integrand, pair: str = "ij", dim=d, linear: bool = True) 
     sub = {E.a1: m_i / (2 * T_i), E.a2: mj / (2 * Tj),
            E.s1: 2 * T_i / m_i, E.s2: 2 * Tj / mj, E.h: m_i * mj / (2 * (T_i * mj + Tj * m_i)),
            E.w1: mj * (1 + alp) / (m_i + mj), E.w2: m_i * (1 + alp) / (m_i + mj)}
+    gens = [m_i, T_i, alp] + ([] if pair == "ii" else [m_j, T_j]) + ([d] if dim == d else [])
     # group by powers of the cumulants and simplify each coefficient separately
     cidx = [params.index(c) for c in cs if c in params]
     groups: dict = {}
-    for expv, coeff in even.items():
-        ckey = tuple(expv[i] for i in cidx)
-        groups.setdefault(ckey, {})[expv] = coeff
+    for key, coeff in even.items():
+        par = list(key[0])
+        ckey = tuple(par[i] for i in cidx)
+        for i in cidx:
+            par[i] = 0
+        groups.setdefault(ckey, {})[(tuple(par),) + key[1:]] = coeff
     rat = sp.Integer(0)
     for ckey, dct in sorted(groups.items()):
-        e = E.dict_to_expr(params, dct, dom)
+        num, den = E.rational_combine(params, dct, sub, gens)
         mono = sp.Integer(1)
         for i, k in zip(cidx, ckey):
             mono *= params[i] ** k
-        e = sp.factor(sp.cancel((e / mono).subs(sub, simultaneous=True)))
-        rat += mono * e
+        rat += mono * sp.factor(num) / sp.factor(den)
     pref = E.K(dim) * n_i * nj * sig ** (dim - 1) * sp.sqrt(2 * T_i / m_i + 2 * Tj / mj)
     return pref * rat
 

@@ -261,10 +261,9 @@ def _diffusion_task(pd: dict, particles: int, tracers: int, ss, transient: float
         gam = 0.0
         for k in range(1, nrec + 1):
             ser = sim.advance(record_every, ds)
-            sim.flush_positions()
-            u = sim.v[:n1] / sim.v0()
-            msd[g, k] = np.mean(np.sum(sim.pos ** 2, axis=1))
-            vacf[g, k] = np.mean(np.sum(u0 * u, axis=1))
+            inv_v0 = 1.0 / (sim.v0fac * math.sqrt(ser[-1, K.COL["T2"]]))
+            msd[g, k], vacf[g, k] = K.record_tracers(sim.v, n1, sim.pos, sim.tlast, sim.tau,
+                                                     u0, inv_v0)
             srel[g, k] = sim.s - s_start
             dl += ser[:, K.COL["dlnT"]].sum()
             dss += ser[:, K.COL["ds"]].sum()
@@ -399,7 +398,7 @@ def measure_tracer_diffusion(mass_ratio: float = 1.0, size_ratio: float = 1.0,
 
 # -------------------------------------------------------------------- shear viscosity
 def _viscosity_task(pd: dict, particles: int, ss, transient: float, relaxations: int,
-                    nrelax: int, eps: float, ds: float) -> dict:
+                    nrelax: int, eps: float, ds: float, extrapolate: bool) -> dict:
     t0 = time.perf_counter()
     p = _params_from_dict(pd)
     sim = HomogeneousDSMC(p, particles, ss)
@@ -408,17 +407,21 @@ def _viscosity_task(pd: dict, particles: int, ss, transient: float, relaxations:
     mass = np.where(np.arange(sim.n) < sim.n1, p.m1, p.m2)
     R = np.empty((relaxations, nrelax + 1))
     srel = np.empty((relaxations, nrelax + 1))
+    amps = np.empty(relaxations)
     dl = 0.0
     dss = 0.0
     for k in range(relaxations):
+        # cycle (+eps, -eps) or, with extrapolation, (+eps, -eps, +2eps, -2eps)
         sign = 1.0 if k % 2 == 0 else -1.0
+        mag = 2.0 * eps if (extrapolate and (k // 2) % 2 == 1) else eps
+        amps[k] = mag
         v = sim.v
         nT = np.sum(mass * np.sum(v * v, axis=1)) / d
         pdiag = 0.5 * np.sum(mass * (v[:, 0] ** 2 + v[:, 1] ** 2)) / nT
-        sim.deform(sign * eps)
+        sim.deform(sign * mag)
         v = sim.v
         nT = np.sum(mass * np.sum(v * v, axis=1)) / d
-        amp = sign * eps * pdiag
+        amp = sign * mag * pdiag
         R[k, 0] = np.sum(mass * v[:, 0] * v[:, 1]) / nT / amp
         srel[k, 0] = 0.0
         s_start = sim.s
@@ -427,7 +430,7 @@ def _viscosity_task(pd: dict, particles: int, ss, transient: float, relaxations:
         srel[k, 1:] = ser[:, K.COL["s"]] - s_start
         dl += ser[:, K.COL["dlnT"]].sum()
         dss += ser[:, K.COL["ds"]].sum()
-    return dict(R=R, srel=srel, zeta=dl / dss, max_drift=sim.max_drift,
+    return dict(R=R, srel=srel, amps=amps, zeta=dl / dss, max_drift=sim.max_drift,
                 candidates=sim.candidates, collisions=sim.collisions,
                 wall=time.perf_counter() - t0)
 
@@ -443,8 +446,9 @@ def measure_shear_viscosity(mass_ratio: float = 1.0, size_ratio: float = 1.0,
                             alpha12: float | None = None, dimension: int = 3,
                             particles: int = 20000, runs: int = 4, seed: int = 0,
                             transient: float = 20.0, relaxations: int = 20,
-                            relax_length: float | None = None, epsilon: float = 0.1,
-                            ds: float = 0.02, cutoff: float = 0.02,
+                            relax_length: float | None = None, epsilon: float = 0.15,
+                            extrapolate: bool = True, ds: float = 0.05,
+                            cutoff: float = 0.02,
                             executor: Executor | None = None,
                             max_workers: int | None = None,
                             progress: Callable[[int, int], None] | None = None
@@ -465,14 +469,22 @@ def measure_shear_viscosity(mass_ratio: float = 1.0, size_ratio: float = 1.0,
     ``cutoff``, plus an exponential tail fitted between 0.2 and ``cutoff``.  Errors:
     delete-one jackknife over all ``runs * relaxations`` relaxations.  The sign of
     eps alternates between successive relaxations.
+
+    The response is nonlinear at O(eps^2) relative (about -0.17 eps^2 for elastic
+    hard spheres); with ``extrapolate=True`` (default) half of the relaxations use
+    2 eps and ``eta = (4 eta(eps) - eta(2 eps))/3`` removes that term (Richardson);
+    ``eta_eps`` and ``eta_2eps`` are reported too.
     """
     a11, a22, a12 = _resolve_alphas(alpha, alpha11, alpha22, alpha12)
     p = validate_mixture(mass_ratio, size_ratio, x1, a11, a22, a12, dimension)
     _check_run_args(particles, runs, seed)
     relaxations = check_int("relaxations", relaxations, 1)
     eps = check_positive("epsilon", epsilon)
-    if eps > 0.5:
-        raise ValueError(f"epsilon must be in (0, 0.5], got {epsilon!r}")
+    if eps > 0.5 or (extrapolate and eps > 0.25):
+        raise ValueError(f"epsilon must be in (0, {0.25 if extrapolate else 0.5}], "
+                         f"got {epsilon!r}")
+    if extrapolate and relaxations < 4:
+        raise ValueError(f"relaxations must be >= 4 with extrapolate=True, got {relaxations!r}")
     check_positive("ds", ds)
     if not (0.0 < cutoff < 0.2):
         raise ValueError(f"cutoff must be in (0, 0.2), got {cutoff!r}")
@@ -485,19 +497,22 @@ def measure_shear_viscosity(mass_ratio: float = 1.0, size_ratio: float = 1.0,
     t0 = time.perf_counter()
     res = run_ensemble(_viscosity_task,
                        [(p.as_attrs(), particles, s, float(transient or 0.0), relaxations,
-                         nrelax, eps, float(ds)) for s in seeds],
+                         nrelax, eps, float(ds), bool(extrapolate)) for s in seeds],
                        executor, max_workers, progress)
     wall = time.perf_counter() - t0
     d = p.dimension
     R = np.concatenate([r["R"] for r in res])
+    amps = np.concatenate([r["amps"] for r in res])
     sgrid = np.concatenate([r["srel"] for r in res]).mean(axis=0)
     zetas = np.array([r["zeta"] for r in res])
     zeta, zeta_err = mean_stderr(zetas)
     if not np.isfinite(zeta_err):
         zeta_err = 0.0
-    w = np.exp(-0.5 * zeta * sgrid)
-    Rbar = R.mean(axis=0)
-    Rw = w * Rbar
+    nT_over_nu0 = 1.0 / p.nu0(1.0, 1.0)   # n = T = 1
+    sel1 = amps == eps
+    sel2 = ~sel1
+    Rbar1 = R[sel1].mean(axis=0)
+    Rw = np.exp(-0.5 * zeta * sgrid) * Rbar1
     below = np.nonzero(Rw < cutoff)[0]
     if below.size == 0:
         raise RuntimeError(
@@ -506,7 +521,6 @@ def measure_shear_viscosity(mass_ratio: float = 1.0, size_ratio: float = 1.0,
     kc = int(below[0])
     hi = np.nonzero(Rw < 0.2)[0]
     k02 = int(hi[0]) if hi.size else 0
-    nT_over_nu0 = 1.0 / p.nu0(1.0, 1.0)   # n = T = 1
 
     def integral(curve, zz=zeta):
         ww = np.exp(-0.5 * zz * sgrid) * curve
@@ -521,27 +535,41 @@ def measure_shear_viscosity(mass_ratio: float = 1.0, size_ratio: float = 1.0,
             tail = 0.0
         return core + tail
 
-    I, I_err = jackknife(R, integral)
-    # propagate the (small) uncertainty of zeta* in the weight
-    dI = abs(integral(Rbar, zeta + zeta_err) - integral(Rbar, zeta - zeta_err)) / 2
-    eta = I * nT_over_nu0
-    eta_err = math.hypot(I_err, dI) * nT_over_nu0
-    R_err = R.std(axis=0, ddof=1) / np.sqrt(R.shape[0]) if R.shape[0] > 1 else \
+    def measure(sel):
+        I, I_err = jackknife(R[sel], integral)
+        rb = R[sel].mean(axis=0)
+        dI = abs(integral(rb, zeta + zeta_err) - integral(rb, zeta - zeta_err)) / 2
+        return I, I_err, dI
+
+    I1, e1, z1 = measure(sel1)
+    if extrapolate:
+        I2, e2, z2 = measure(sel2)
+        I = (4 * I1 - I2) / 3
+        I_err = math.hypot(4 * e1, e2) / 3
+        dI = abs(4 * z1 - z2) / 3
+    else:
+        I2 = e2 = z2 = float("nan")
+        I, I_err, dI = I1, e1, z1
+    tot_err = math.hypot(I_err, dI)
+    R_err = R[sel1].std(axis=0, ddof=1) / np.sqrt(sel1.sum()) if sel1.sum() > 1 else \
         np.full(sgrid.shape, np.nan)
     core = np.trapezoid(Rw[:kc + 1], sgrid[:kc + 1])
     data = {
-        "eta": ((), eta), "eta_err": ((), eta_err),
-        "eta_over_nu0_integral": ((), I), "eta_over_nu0_integral_err": ((), math.hypot(I_err, dI)),
+        "eta": ((), I * nT_over_nu0), "eta_err": ((), tot_err * nT_over_nu0),
+        "eta_eps": ((), I1 * nT_over_nu0), "eta_eps_err": ((), math.hypot(e1, z1) * nT_over_nu0),
+        "eta_2eps": ((), I2 * nT_over_nu0),
+        "eta_2eps_err": ((), math.hypot(e2, z2) * nT_over_nu0),
+        "eta_over_nu0_integral": ((), I), "eta_over_nu0_integral_err": ((), tot_err),
         "zeta_star": ((), zeta), "zeta_star_err": ((), zeta_err),
-        "response": (("s",), Rbar), "response_err": (("s",), R_err),
+        "response": (("s",), Rbar1), "response_err": (("s",), R_err),
     }
     attrs = _common_attrs(
         p, experiment="shear_viscosity", particles=int(particles), runs=int(runs),
         seed=int(seed) if not isinstance(seed, np.random.SeedSequence) else -1,
         transient=float(transient or 0.0), relaxations=int(relaxations),
         relax_length=float(sgrid[-1]), epsilon=float(eps), ds=float(ds),
-        cutoff=float(cutoff), s_cutoff=float(sgrid[kc]),
-        tail_fraction=float(1.0 - core / I) if I else float("nan"),
+        extrapolate=bool(extrapolate), cutoff=float(cutoff), s_cutoff=float(sgrid[kc]),
+        tail_fraction=float(1.0 - core / I1) if I1 else float("nan"),
         max_momentum_drift=float(max(r["max_drift"] for r in res)),
         candidates=int(sum(r["candidates"] for r in res)),
         collisions=int(sum(r["collisions"] for r in res)),

@@ -209,6 +209,7 @@ def ntc_step(rs, v, n1, m, sigp, alpha, beta, volume, gmax, clock, dtau, tracer,
     r22 = p22 * sigp[1] * beta * gmax[1] / volume
     r12 = p12 * sigp[2] * beta * gmax[2] / volume
     rtot = r11 + r22 + r12
+    gstep = gmax.copy()
     c1 = r11 / rtot
     c2 = (r11 + r22) / rtot
     expected = rtot * dtau + clock[CLK_REM]
@@ -253,9 +254,13 @@ def ntc_step(rs, v, n1, m, sigp, alpha, beta, volume, gmax, clock, dtau, tracer,
             gy = v[i, 1] - v[j, 1]
             gz = 0.0
             g = math.sqrt(gx * gx + gy * gy)
-        gm = gmax[t]
+        # acceptance with the bound used for the candidate number of this step;
+        # a relative speed above it raises the running bound for the next steps
+        # (Bird) and is accepted with probability 1
+        gm = gstep[t]
         if g > gm:
-            gmax[t] = g  # running upper bound (Bird); accept with probability 1
+            if g > gmax[t]:
+                gmax[t] = g
         elif _rand(rs) * gm >= g:
             continue
         if g == 0.0:
@@ -373,6 +378,27 @@ def flush_positions(v, n1, pos, tlast, tau):
         for k in range(d):
             pos[p, k] += v[p, k] * dt
         tlast[p] = tau
+
+
+@njit(cache=True)
+def record_tracers(v, n1, pos, tlast, tau, u0, inv_v0):
+    """Flush the tracer positions to time ``tau`` and return
+    (<|r|^2>, <u0 . u>) over the n1 tracers, u = v * inv_v0 (scaled velocity)."""
+    d = v.shape[1]
+    msd = 0.0
+    vc = 0.0
+    for p in range(n1):
+        dt = tau - tlast[p]
+        r2 = 0.0
+        uu = 0.0
+        for k in range(d):
+            pos[p, k] += v[p, k] * dt
+            r2 += pos[p, k] * pos[p, k]
+            uu += u0[p, k] * v[p, k]
+        tlast[p] = tau
+        msd += r2
+        vc += uu * inv_v0
+    return msd / n1, vc / n1
 
 
 @njit(cache=True)

@@ -1,0 +1,467 @@
+"""Command line for the DSMC validator.
+
+``app`` is a :class:`typer.Typer` meant to be mounted as ``granmix dsmc``; it has
+the command ``hcs``.  :func:`validate_command` implements ``granmix validate --out
+DIR`` (register it with ``main_app.command("validate")(validate_command)``).
+
+Bad input prints one line on stderr naming the parameter and its valid range and
+exits with code 2 (no traceback).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+import time
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+app = typer.Typer(add_completion=False, no_args_is_help=True,
+                  help="DSMC simulations of the homogeneous inelastic Boltzmann "
+                       "equation of a binary granular mixture.")
+
+ALPHAS = (0.5, 0.7, 0.9, 1.0)
+#: mole fraction passed to the theory for the tracer limit x1 -> 0
+TRACER_X1 = 1e-6
+
+
+@app.callback()
+def _dsmc():
+    """DSMC validator of the kinetic theory (homogeneous cooling state, transport)."""
+
+
+def _fail(msg: str) -> None:
+    typer.echo(f"Error: {msg}", err=True)
+    raise typer.Exit(code=2)
+
+
+def _progress_bar(total: int, description: str, enabled: bool = True):
+    """A rich progress bar on stderr; returns (context manager, callback)."""
+    from contextlib import nullcontext
+
+    if not enabled:
+        return nullcontext(), None
+    from rich.console import Console
+    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
+                               TimeElapsedColumn)
+
+    prog = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+                    TimeElapsedColumn(), console=Console(stderr=True), transient=True)
+    task = prog.add_task(description, total=total)
+
+    def cb(done, tot):
+        prog.update(task, completed=done, total=tot)
+
+    return prog, cb
+
+
+def _theory(**kw):
+    """granmix.evaluate(...) if the theory module exists, else None (lazy import)."""
+    try:
+        import granmix  # noqa: WPS433 (lazy on purpose)
+
+        evaluate = getattr(granmix, "evaluate")
+    except Exception:  # theory not available (yet)
+        return None
+    try:
+        res = evaluate(**kw)
+    except Exception as exc:  # pragma: no cover - depends on the theory module
+        return {"error": f"{type(exc).__name__}: {exc}"}
+    out = {}
+    items = res.data_vars.items() if hasattr(res, "data_vars") else dict(res).items()
+    for k, v in items:
+        try:
+            out[str(k)] = float(v)
+        except (TypeError, ValueError):
+            try:
+                out[str(k)] = str(getattr(v, "values", v))
+            except Exception:  # pragma: no cover
+                pass
+    return out
+
+
+def _check_common(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, dimension,
+                  particles, runs, seed):
+    from ._params import check_alpha, check_int, validate_mixture
+
+    check_alpha("alpha", alpha)
+    a11 = alpha if alpha11 is None else alpha11
+    a22 = alpha if alpha22 is None else alpha22
+    a12 = alpha if alpha12 is None else alpha12
+    p = validate_mixture(mass_ratio, size_ratio, x1, a11, a22, a12, dimension)
+    check_int("particles", particles, 4)
+    check_int("runs", runs, 1)
+    check_int("seed", seed, 0)
+    n1 = int(round(x1 * particles))
+    if n1 < 2 or particles - n1 < 2:
+        raise ValueError(f"particles must give at least 2 particles of each species at "
+                         f"x1={x1} (valid: particles >= {math.ceil(2 / min(x1, 1 - x1))})")
+    return p
+
+
+@app.command("hcs")
+def hcs(
+    mass_ratio: Annotated[float, typer.Option("--mass-ratio", help="m1/m2 in (0, inf)")] = 1.0,
+    size_ratio: Annotated[float, typer.Option("--size-ratio", help="sigma1/sigma2 in (0, inf)")] = 1.0,
+    x1: Annotated[float, typer.Option("--x1", help="mole fraction of species 1 in (0, 1)")] = 0.5,
+    alpha: Annotated[float, typer.Option("--alpha", help="common restitution coefficient in (0, 1]")] = 1.0,
+    alpha11: Annotated[Optional[float], typer.Option("--alpha11", help="override alpha11")] = None,
+    alpha22: Annotated[Optional[float], typer.Option("--alpha22", help="override alpha22")] = None,
+    alpha12: Annotated[Optional[float], typer.Option("--alpha12", help="override alpha12")] = None,
+    dimension: Annotated[int, typer.Option("--dimension", help="2 (disks) or 3 (spheres)")] = 3,
+    particles: Annotated[int, typer.Option("--particles", help="particles per run")] = 20000,
+    runs: Annotated[int, typer.Option("--runs", help="independent runs (parallel)")] = 4,
+    seed: Annotated[int, typer.Option("--seed", help="master seed (>= 0)")] = 0,
+    transient: Annotated[float, typer.Option("--transient", help="transient, scaled time")] = 20.0,
+    duration: Annotated[float, typer.Option("--duration", help="measurement, scaled time")] = 100.0,
+    workers: Annotated[Optional[int], typer.Option("--workers", help="worker processes")] = None,
+    theory: Annotated[bool, typer.Option("--theory/--no-theory", help="add granmix.evaluate column")] = False,
+    json_out: Annotated[bool, typer.Option("--json", help="print JSON instead of a table")] = False,
+):
+    """Homogeneous cooling state: temperature ratio, cumulants, cooling rate."""
+    from ._params import check_int, check_positive
+
+    try:
+        _check_common(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12,
+                      dimension, particles, runs, seed)
+        check_positive("transient", transient) if transient != 0 else None
+        check_positive("duration", duration)
+        if workers is not None:
+            check_int("workers", workers, 1)
+    except ValueError as exc:
+        _fail(str(exc))
+    from .experiments import simulate_hcs
+
+    ctx, cb = _progress_bar(runs, "DSMC HCS runs", enabled=not json_out or sys.stderr.isatty())
+    t0 = time.perf_counter()
+    try:
+        with ctx:
+            ds = simulate_hcs(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1,
+                              alpha=alpha, alpha11=alpha11, alpha22=alpha22,
+                              alpha12=alpha12, dimension=dimension, particles=particles,
+                              runs=runs, seed=seed, transient=transient, duration=duration,
+                              max_workers=workers, progress=cb)
+    except ValueError as exc:
+        _fail(str(exc))
+    wall = time.perf_counter() - t0
+    names = ["gamma", "c1", "c2", "zeta_star", "T1_over_T", "T2_over_T"]
+    result = {k: {"value": float(ds[k]), "err": float(ds[k + "_err"])} for k in names}
+    th = None
+    if theory:
+        a = ds.attrs
+        th = {"with_cumulants": _theory(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1,
+                                        alpha11=a["alpha11"], alpha22=a["alpha22"],
+                                        alpha12=a["alpha12"], dimension=dimension,
+                                        cumulants=True)}
+    if json_out:
+        payload = {"results": result, "attrs": _jsonable(ds.attrs), "wall_time_s": wall}
+        if th is not None:
+            payload["theory"] = _jsonable(th)
+        typer.echo(json.dumps(payload, indent=2))
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    tab = Table(title=f"DSMC HCS  mu={mass_ratio:g} omega={size_ratio:g} x1={x1:g} "
+                      f"alpha=({ds.attrs['alpha11']:g},{ds.attrs['alpha22']:g},"
+                      f"{ds.attrs['alpha12']:g}) d={dimension}")
+    tab.add_column("quantity")
+    tab.add_column("DSMC", justify="right")
+    tab.add_column("std. error", justify="right")
+    tvals = th.get("with_cumulants") if th else None
+    if th is not None:
+        tab.add_column("theory", justify="right")
+    for k in names:
+        row = [k, f"{result[k]['value']:.5f}", f"{result[k]['err']:.5f}"]
+        if th is not None:
+            val = tvals.get(k) if isinstance(tvals, dict) else None
+            row.append("n/a" if val is None else f"{float(val):.5f}")
+        tab.add_row(*row)
+    con = Console()
+    con.print(tab)
+    con.print(f"N={particles} x {runs} runs, {ds.attrs['collisions_per_particle']:.0f} "
+              f"collisions/particle measured per run, max momentum drift per step "
+              f"{ds.attrs['max_momentum_drift']:.1e}, wall {wall:.1f} s")
+
+
+def _jsonable(obj):
+    if isinstance(obj, dict):
+        return {str(k): _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_jsonable(v) for v in obj]
+    try:
+        import numpy as np
+
+        if isinstance(obj, np.generic):
+            return obj.item()
+        if isinstance(obj, np.ndarray):
+            return obj.tolist()
+    except ImportError:  # pragma: no cover
+        pass
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj
+
+
+# --------------------------------------------------------------------------- validate
+def validate_command(
+    out: Annotated[Path, typer.Option("--out", help="output directory")] = Path("validation"),
+    mass_ratios: Annotated[str, typer.Option("--mass-ratios", help="comma separated m1/m2")] = "0.5,1,2,4,10",
+    alphas: Annotated[str, typer.Option("--alphas", help="comma separated alpha")] = "0.5,0.7,0.9,1",
+    x1: Annotated[float, typer.Option("--x1", help="mole fraction for the HCS scan")] = 0.2,
+    size_ratio: Annotated[float, typer.Option("--size-ratio", help="sigma1/sigma2")] = 1.0,
+    dimension: Annotated[int, typer.Option("--dimension", help="2 or 3")] = 3,
+    particles: Annotated[int, typer.Option("--particles", help="particles per run")] = 10000,
+    runs: Annotated[int, typer.Option("--runs", help="independent runs per point")] = 2,
+    seed: Annotated[int, typer.Option("--seed", help="master seed")] = 0,
+    transport: Annotated[bool, typer.Option("--transport/--no-transport", help="measure D and eta")] = True,
+    workers: Annotated[Optional[int], typer.Option("--workers", help="worker processes")] = None,
+):
+    """Small DSMC campaign drawn against the theory (granmix.evaluate) with error bars."""
+    from ._params import check_int, check_positive, validate_mixture
+
+    try:
+        mrs = [check_positive("mass_ratios", float(v)) for v in _split(mass_ratios, "mass_ratios")]
+        als = [float(v) for v in _split(alphas, "alphas")]
+        for a in als:
+            validate_mixture(1.0, size_ratio, x1, a, a, a, dimension)
+        for mr in mrs:
+            validate_mixture(mr, size_ratio, x1, 1, 1, 1, dimension)
+        check_int("particles", particles, 100)
+        check_int("runs", runs, 1)
+        check_int("seed", seed, 0)
+        if workers is not None:
+            check_int("workers", workers, 1)
+    except ValueError as exc:
+        _fail(str(exc))
+    run_validation(out, mrs, als, x1=x1, size_ratio=size_ratio, dimension=dimension,
+                   particles=particles, runs=runs, seed=seed, transport=transport,
+                   workers=workers)
+
+
+def _split(txt: str, name: str) -> list[str]:
+    vals = [v.strip() for v in str(txt).split(",") if v.strip()]
+    if not vals:
+        raise ValueError(f"{name} must be a non-empty comma separated list of numbers")
+    for v in vals:
+        try:
+            float(v)
+        except ValueError:
+            raise ValueError(f"{name} must be a comma separated list of numbers, got {v!r}") from None
+    return vals
+
+
+def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, dimension=3,
+                   particles=10000, runs=2, seed=0, transport=True, workers=None,
+                   executor=None, hcs_duration=60.0, diffusion_segments=8,
+                   viscosity_relaxations=60, show_progress=True) -> dict:
+    """Run the campaign, write ``results.json``, ``summary.md`` and figures to ``out``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .experiments import measure_shear_viscosity, measure_tracer_diffusion, simulate_hcs
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    hcs_rows = []
+    n_tasks = len(mass_ratios) * len(alphas) * (3 if transport else 1)
+    ctx, cb = _progress_bar(n_tasks, "validation campaign", enabled=show_progress)
+    done = 0
+    theory_ok = _theory(mass_ratio=1.0, size_ratio=1.0, x1=0.5, alpha11=0.9, alpha22=0.9,
+                        alpha12=0.9, dimension=dimension, cumulants=True)
+    theory_ok = theory_ok is not None and "error" not in theory_ok
+    k = 0
+    with ctx:
+        for mr in mass_ratios:
+            for a in alphas:
+                ds = simulate_hcs(mass_ratio=mr, size_ratio=size_ratio, x1=x1, alpha=a,
+                                  dimension=dimension, particles=particles, runs=runs,
+                                  seed=seed + k, duration=hcs_duration, executor=executor,
+                                  max_workers=workers)
+                k += 1
+                row = {"mass_ratio": mr, "alpha": a, "x1": x1, "size_ratio": size_ratio}
+                for q in ("gamma", "c1", "c2", "zeta_star"):
+                    row[q] = float(ds[q])
+                    row[q + "_err"] = float(ds[q + "_err"])
+                for cum in (True, False):
+                    th = _theory(mass_ratio=mr, size_ratio=size_ratio, x1=x1, alpha11=a,
+                                 alpha22=a, alpha12=a, dimension=dimension, cumulants=cum)
+                    row["theory_cumulants" if cum else "theory_maxwellian"] = _jsonable(th)
+                hcs_rows.append(row)
+                done += 1
+                if cb:
+                    cb(done, n_tasks)
+        tr_rows = []
+        if transport:
+            for mr in mass_ratios:
+                for a in alphas:
+                    dd = measure_tracer_diffusion(mass_ratio=mr, size_ratio=size_ratio,
+                                                  alpha=a, dimension=dimension,
+                                                  particles=particles, runs=runs,
+                                                  seed=seed + 1000 + k,
+                                                  segments=diffusion_segments,
+                                                  executor=executor, max_workers=workers)
+                    k += 1
+                    done += 1
+                    if cb:
+                        cb(done, n_tasks)
+                    dv = measure_shear_viscosity(mass_ratio=mr, size_ratio=size_ratio, x1=x1,
+                                                 alpha=a, dimension=dimension,
+                                                 particles=particles, runs=runs,
+                                                 seed=seed + 2000 + k,
+                                                 relaxations=viscosity_relaxations,
+                                                 executor=executor, max_workers=workers)
+                    k += 1
+                    done += 1
+                    if cb:
+                        cb(done, n_tasks)
+                    row = {"mass_ratio": mr, "alpha": a, "x1_eta": x1,
+                           "D": float(dd.D), "D_err": float(dd.D_err),
+                           "D_gk": float(dd.D_gk), "D_gk_err": float(dd.D_gk_err),
+                           "gamma_tracer": float(dd.gamma),
+                           "gamma_tracer_err": float(dd.gamma_err),
+                           "eta": float(dv.eta), "eta_err": float(dv.eta_err),
+                           "zeta_star": float(dv.zeta_star),
+                           "zeta_star_err": float(dv.zeta_star_err)}
+                    for cum in (True, False):
+                        # tracer limit of the mutual diffusion coefficient (n = 1)
+                        thD = _theory(mass_ratio=mr, size_ratio=size_ratio, x1=TRACER_X1,
+                                      alpha11=a, alpha22=a, alpha12=a, dimension=dimension,
+                                      cumulants=cum)
+                        thE = _theory(mass_ratio=mr, size_ratio=size_ratio, x1=x1, alpha11=a,
+                                      alpha22=a, alpha12=a, dimension=dimension,
+                                      cumulants=cum)
+                        key = "cumulants" if cum else "maxwellian"
+                        row[f"theory_D_{key}"] = (thD or {}).get("D")
+                        row[f"theory_eta_{key}"] = (thE or {}).get("eta")
+                    tr_rows.append(_jsonable(row))
+    wall = time.perf_counter() - t0
+    results = {"hcs": hcs_rows, "transport": tr_rows, "theory_available": theory_ok,
+               "dimension": dimension, "particles": particles, "runs": runs, "seed": seed,
+               "wall_time_s": wall}
+    (out / "results.json").write_text(json.dumps(_jsonable(results), indent=2))
+    _plot_hcs(plt, out, hcs_rows, mass_ratios)
+    if tr_rows:
+        _plot_transport(plt, out, tr_rows, dimension)
+    _write_summary(out, results)
+    typer.echo(f"validation written to {out} ({wall:.0f} s; theory "
+               f"{'available' if theory_ok else 'NOT available (granmix.evaluate missing)'})")
+    return results
+
+
+def _th(row, key, q):
+    th = row.get(key)
+    if isinstance(th, dict) and q in th and th[q] is not None:
+        try:
+            return float(th[q])
+        except (TypeError, ValueError):
+            return None
+    return None
+
+
+def _plot_hcs(plt, out, rows, mass_ratios):
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for ci, mr in enumerate(mass_ratios):
+        rr = sorted([r for r in rows if r["mass_ratio"] == mr], key=lambda r: r["alpha"])
+        al = [r["alpha"] for r in rr]
+        col = colors[ci % len(colors)]
+        for ax, q in zip(axes, ("gamma", "c1", "c2")):
+            ax.errorbar(al, [r[q] for r in rr], yerr=[r[q + "_err"] for r in rr], fmt="o",
+                        color=col, capsize=3, label=f"DSMC m1/m2={mr:g}")
+            for key, ls in (("theory_cumulants", "-"), ("theory_maxwellian", ":")):
+                ys = [_th(r, key, q) for r in rr]
+                if all(y is not None for y in ys):
+                    ax.plot(al, ys, ls, color=col,
+                            label=(f"theory ({'with' if key.endswith('cumulants') else 'without'}"
+                                   f" c_i)" if ci == 0 else None))
+    for ax, q in zip(axes, ("gamma = T1/T2", "c1", "c2")):
+        ax.set_xlabel("alpha")
+        ax.set_ylabel(q)
+    axes[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out / "hcs_gamma_cumulants.png", dpi=120)
+    plt.close(fig)
+
+
+def _plot_transport(plt, out, rows, d):
+    from .reference import eta_elastic_hard_spheres, self_diffusion_elastic_hard_spheres
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    mrs = sorted({r["mass_ratio"] for r in rows})
+    for ci, mr in enumerate(mrs):
+        col = colors[ci % len(colors)]
+        rr = sorted([r for r in rows if r["mass_ratio"] == mr], key=lambda r: r["alpha"])
+        al = [r["alpha"] for r in rr]
+        for ax, q in ((axes[0], "D"), (axes[1], "eta")):
+            ax.errorbar(al, [r[q] for r in rr], yerr=[r[q + "_err"] for r in rr], fmt="o",
+                        color=col, capsize=3, label=f"DSMC m1/m2={mr:g}")
+            for key, ls in (("cumulants", "-"), ("maxwellian", ":")):
+                ys = [r.get(f"theory_{q}_{key}") for r in rr]
+                if all(y is not None for y in ys):
+                    ax.plot(al, ys, ls, color=col,
+                            label=(f"theory ({'with' if key == 'cumulants' else 'without'} c_i)"
+                                   if ci == 0 else None))
+    if d == 3:
+        axes[0].plot([1.0], [self_diffusion_elastic_hard_spheres()], "k*", ms=10,
+                     label="elastic exact, m1=m2")
+        axes[1].plot([1.0], [eta_elastic_hard_spheres()], "k*", ms=10,
+                     label="elastic exact, m1=m2")
+    axes[0].set_title("tracer diffusion D (x1 -> 0)", fontsize=9)
+    axes[1].set_title("shear viscosity eta of the mixture", fontsize=9)
+    for ax, q in zip(axes, ("D", "eta")):
+        ax.set_xlabel("alpha")
+        ax.set_ylabel(f"{q}  (m2 = sigma2 = n = T = 1)")
+        ax.set_yscale("log")
+        ax.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(out / "transport.png", dpi=120)
+    plt.close(fig)
+
+
+def _fmt(v, e=None):
+    if v is None:
+        return "n/a"
+    if e is None:
+        return f"{v:.4f}"
+    return f"{v:.4f} ± {e:.4f}"
+
+
+def _write_summary(out, res):
+    lines = ["# DSMC validation summary", "",
+             f"d = {res['dimension']}, N = {res['particles']} per run, {res['runs']} runs per "
+             f"point, seed {res['seed']}, wall {res['wall_time_s']:.0f} s; theory "
+             f"{'available' if res['theory_available'] else 'not available'}.", "",
+             "## Homogeneous cooling state", "",
+             "| m1/m2 | alpha | gamma DSMC | gamma th. (c) | gamma th. (M) | c1 DSMC | c1 th. | "
+             "c2 DSMC | c2 th. | zeta* DSMC | zeta* th. (c) | zeta* th. (M) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in res["hcs"]:
+        lines.append(
+            f"| {r['mass_ratio']:g} | {r['alpha']:g} | {_fmt(r['gamma'], r['gamma_err'])} | "
+            f"{_fmt(_th(r, 'theory_cumulants', 'gamma'))} | {_fmt(_th(r, 'theory_maxwellian', 'gamma'))} | "
+            f"{_fmt(r['c1'], r['c1_err'])} | {_fmt(_th(r, 'theory_cumulants', 'c1'))} | "
+            f"{_fmt(r['c2'], r['c2_err'])} | {_fmt(_th(r, 'theory_cumulants', 'c2'))} | "
+            f"{_fmt(r['zeta_star'], r['zeta_star_err'])} | "
+            f"{_fmt(_th(r, 'theory_cumulants', 'zeta_star'))} | "
+            f"{_fmt(_th(r, 'theory_maxwellian', 'zeta_star'))} |")
+    if res["transport"]:
+        lines += ["", "## Transport (tracer D at x1 -> 0; eta at the campaign x1; "
+                  "units m2 = sigma2 = n = T = 1)", "",
+                  "| m1/m2 | alpha | D DSMC (MSD) | D DSMC (GK) | D th. (c) | D th. (M) | eta DSMC | "
+                  "eta th. (c) | eta th. (M) |", "|---|---|---|---|---|---|---|---|---|"]
+        for r in res["transport"]:
+            lines.append(
+                f"| {r['mass_ratio']:g} | {r['alpha']:g} | {_fmt(r['D'], r['D_err'])} | "
+                f"{_fmt(r['D_gk'], r['D_gk_err'])} | "
+                f"{_fmt(r.get('theory_D_cumulants'))} | {_fmt(r.get('theory_D_maxwellian'))} | "
+                f"{_fmt(r['eta'], r['eta_err'])} | {_fmt(r.get('theory_eta_cumulants'))} | "
+                f"{_fmt(r.get('theory_eta_maxwellian'))} |")
+    (out / "summary.md").write_text("\n".join(lines) + "\n")

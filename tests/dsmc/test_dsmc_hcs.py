@@ -1,0 +1,100 @@
+"""Homogeneous cooling state: elastic limit, one-component theory, reproducibility,
+input validation, executors."""
+
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+from granmix.dsmc import DRIFT_TOL, simulate_hcs
+from granmix.dsmc.reference import cumulant_one_component, zeta_star_one_component
+
+FAST = dict(particles=4000, runs=2, transient=5.0, duration=40.0, blocks=8, max_workers=1)
+
+
+def test_elastic_limit_equipartition_and_maxwellian():
+    """alpha = 1: gamma = 1 and c_i = 0 for any masses and sizes (within errors)."""
+    ds = simulate_hcs(mass_ratio=4.0, size_ratio=1.5, x1=0.3, alpha=1.0, **FAST)
+    assert abs(float(ds.gamma) - 1.0) < 4 * float(ds.gamma_err) + 2e-3
+    for c in ("c1", "c2"):
+        # finite-N microcanonical correction is O(1/N) ~ 1e-3
+        assert abs(float(ds[c])) < 4 * float(ds[c + "_err"]) + 3e-3
+    assert float(ds.zeta_star) == 0.0
+    assert ds.attrs["max_momentum_drift"] < DRIFT_TOL
+    # the velocity distribution is Maxwellian
+    phi, err, mw = ds.phi.values, ds.phi_err.values, ds.phi_maxwell.values
+    sel = ds.c.values < 2.0
+    assert np.all(np.abs(phi[:, sel] - mw[sel]) < 5 * err[:, sel] + 2e-3)
+
+
+@pytest.mark.parametrize("d", [3, 2])
+def test_one_component_inelastic_hcs(d):
+    """Mechanically equivalent species, alpha = 0.5: cumulant near the first Sonine
+    c(alpha) and zeta* close to its theory value."""
+    alpha = 0.5
+    ds = simulate_hcs(mass_ratio=1.0, size_ratio=1.0, x1=0.5, alpha=alpha, dimension=d,
+                      particles=6000, runs=2, transient=10.0, duration=100.0, max_workers=1)
+    c_th = float(cumulant_one_component(alpha, d))
+    c_mean = 0.5 * (float(ds.c1) + float(ds.c2))
+    # DSMC lies 10-20 % below the first-Sonine estimate at alpha = 0.5
+    assert 0.75 * c_th < c_mean < 1.05 * c_th
+    assert abs(float(ds.gamma) - 1.0) < 4 * float(ds.gamma_err) + 2e-3
+    z_th = float(zeta_star_one_component(alpha, d))
+    assert float(ds.zeta_star) == pytest.approx(z_th, rel=0.01)
+    assert ds.attrs["max_momentum_drift"] < DRIFT_TOL
+
+
+def test_mixture_temperature_ratio_inelastic():
+    """Heavier species hotter in the inelastic HCS (gamma > 1 for m1 > m2)."""
+    ds = simulate_hcs(mass_ratio=4.0, x1=0.2, alpha=0.8, **FAST)
+    assert float(ds.gamma) > 1.1
+    assert float(ds.gamma_err) < 0.01
+
+
+def test_reproducible_from_seed_and_executor_independent():
+    kw = dict(mass_ratio=2.0, x1=0.4, alpha=0.8, particles=1000, runs=2, transient=2.0,
+              duration=10.0, blocks=4)
+    a = simulate_hcs(seed=7, max_workers=1, **kw)
+    b = simulate_hcs(seed=7, max_workers=1, **kw)
+    with ThreadPoolExecutor(2) as ex:
+        c = simulate_hcs(seed=7, executor=ex, **kw)
+    d = simulate_hcs(seed=8, max_workers=1, **kw)
+    for name in ("gamma_blocks", "c1_blocks", "zeta_star_blocks", "phi"):
+        assert np.array_equal(a[name].values, b[name].values)
+        assert np.array_equal(a[name].values, c[name].values)
+    assert not np.array_equal(a.gamma_blocks.values, d.gamma_blocks.values)
+
+
+def test_process_pool_default_matches_serial():
+    kw = dict(alpha=0.9, particles=500, runs=2, transient=1.0, duration=4.0, blocks=2, seed=3)
+    a = simulate_hcs(max_workers=1, **kw)
+    b = simulate_hcs(max_workers=2, **kw)
+    assert np.array_equal(a.gamma_blocks.values, b.gamma_blocks.values)
+
+
+def test_tracer_limit_hcs():
+    ds = simulate_hcs(mass_ratio=2.0, alpha=0.8, tracer=True, tracers=2000, particles=2000,
+                      runs=1, transient=5.0, duration=20.0, blocks=4, max_workers=1)
+    assert ds.attrs["x1"] == 0.0 and ds.attrs["tracer"] == 1
+    assert float(ds.gamma) > 1.0
+
+
+@pytest.mark.parametrize("kw,name,rng", [
+    (dict(alpha=0.0), "alpha11", "(0, 1]"),
+    (dict(alpha12=1.2), "alpha12", "(0, 1]"),
+    (dict(alpha22=-0.1), "alpha22", "(0, 1]"),
+    (dict(x1=0.0), "x1", "(0, 1)"),
+    (dict(x1=1.0), "x1", "(0, 1)"),
+    (dict(mass_ratio=-1.0), "mass_ratio", "(0, inf)"),
+    (dict(size_ratio=0.0), "size_ratio", "(0, inf)"),
+    (dict(dimension=4), "dimension", "2 or 3"),
+    (dict(particles=2), "particles", "[4"),
+    (dict(runs=0), "runs", "[1"),
+    (dict(seed=-3), "seed", "non-negative"),
+    (dict(duration=-1.0), "duration", "(0, inf)"),
+])
+def test_input_validation(kw, name, rng):
+    with pytest.raises(ValueError) as exc:
+        simulate_hcs(**{**dict(particles=100, runs=1, duration=1.0), **kw})
+    msg = str(exc.value)
+    assert name in msg and rng in msg
