@@ -75,13 +75,19 @@ OUTPUTS = (
     "gamma", "gamma1", "gamma2", "zeta_star", "nu_star", "c1", "c2",
     "D_star", "Dp_star", "Dprime_star", "Dpp_star", "L_star", "lambda_star", "eta_star",
     "kappa_T", "Lp_star",
-    "D", "Dp", "Dprime", "Dpp", "L", "lambda", "eta", "kappa", "L_p",
+    "D", "Dp", "Dprime", "Dpp", "L", "lambda", "eta", "kappa", "L_p", "kappa_bar",
     "P", "Q", "R", "P_full", "R_full",
     "k_perp_c", "k_par_c",
     "dzeta_dx1", "dgamma_dx1",
 )
 _N_OUT = len(OUTPUTS)
-_IDX = {name: i for i, name in enumerate(OUTPUTS)}
+# column of each output (module-level ints are compile-time constants for numba)
+(O_gamma, O_gamma1, O_gamma2, O_zeta_star, O_nu_star, O_c1, O_c2, O_D_star, O_Dp_star,
+    O_Dprime_star, O_Dpp_star, O_L_star, O_lambda_star, O_eta_star, O_kappa_T, O_Lp_star, O_D,
+    O_Dp, O_Dprime, O_Dpp, O_L, O_lambda, O_eta, O_kappa, O_L_p, O_kappa_bar, O_P, O_Q, O_R,
+    O_P_full, O_R_full, O_k_perp_c, O_k_par_c, O_dzeta_dx1, O_dgamma_dx1
+) = range(len(OUTPUTS))
+
 
 _H = 1e-30  # complex step
 _SQRT_PI = math.sqrt(math.pi)
@@ -377,53 +383,54 @@ def _point(inp, d, cum, equip, out):
         status |= st.ETA_NONPOSITIVE
     # ---- reduced forms (GMD06 (5.11)-(5.12); L_p* of Fig. 6 with nu0 in the denominator) ---
     half_m = 0.5 * mu12 * mu21
-    out[0] = gamma
-    out[1] = g1
-    out[2] = g2
-    out[3] = zeta
-    out[4] = nu
-    out[5] = c1
-    out[6] = c2
-    out[7] = ds
-    out[8] = dps
-    out[9] = dprs
-    out[10] = half_m * k_dpp
-    out[11] = half_m * k_l
-    out[12] = half_m * k_lam
-    out[13] = eta * nu0 / (rho * v0 * v0)
-    out[14] = kT
-    out[15] = -2.0 / (d + 2.0) * (m1 + m2) * nu0 * Lp / T
-    out[16] = D
-    out[17] = Dp
-    out[18] = Dpr
-    out[19] = Dpp
-    out[20] = L
-    out[21] = lam
-    out[22] = eta
-    out[23] = kappa
-    out[24] = Lp
-    out[25] = onsager_p(x1, mu, g1, g2, zeta, nu, ds, dps, d)
-    out[26] = onsager_q(x1, mu, ds, dps)
-    out[27] = onsager_r(mu, g1, g2, out[26])
+    out[O_gamma] = gamma
+    out[O_gamma1] = g1
+    out[O_gamma2] = g2
+    out[O_zeta_star] = zeta
+    out[O_nu_star] = nu
+    out[O_c1] = c1
+    out[O_c2] = c2
+    out[O_D_star] = ds
+    out[O_Dp_star] = dps
+    out[O_Dprime_star] = dprs
+    out[O_Dpp_star] = half_m * k_dpp
+    out[O_L_star] = half_m * k_l
+    out[O_lambda_star] = half_m * k_lam
+    out[O_eta_star] = eta * nu0 / (rho * v0 * v0)
+    out[O_kappa_T] = kT
+    out[O_Lp_star] = -2.0 / (d + 2.0) * (m1 + m2) * nu0 * Lp / T
+    out[O_D] = D
+    out[O_Dp] = Dp
+    out[O_Dprime] = Dpr
+    out[O_Dpp] = Dpp
+    out[O_L] = L
+    out[O_lambda] = lam
+    out[O_eta] = eta
+    out[O_kappa] = kappa
+    out[O_L_p] = Lp
+    out[O_kappa_bar] = kappa + n * Lp
+    out[O_P] = onsager_p(x1, mu, g1, g2, zeta, nu, ds, dps, d)
+    out[O_Q] = onsager_q(x1, mu, ds, dps)
+    out[O_R] = onsager_r(mu, g1, g2, out[O_Q])
     # second-Sonine (full heat flux) Onsager measures: (4.10) and (4.12)
-    out[28] = onsager_dufour_violation(Dpp, D, Dpr, rho, n, T, m1, m2, x1, nu0, d)
+    out[O_P_full] = onsager_dufour_violation(Dpp, D, Dpr, rho, n, T, m1, m2, x1, nu0, d)
     cp = pressure_coefficient_cp(Dp, D, rho, p, m1, m2, x1, n)
-    out[29] = 2.0 / (d + 2.0) * (m1 + m2) * nu0 / T * pressure_coefficient_cp_prime(
+    out[O_R_full] = 2.0 / (d + 2.0) * (m1 + m2) * nu0 / T * pressure_coefficient_cp_prime(
         L, Dpp, cp, T, p, rho, m1, m2, x1, n, d)
     # ---- linear stability of the HCS ------------------------------------------------------
     if zeta > 0.0:
-        k_perp = transverse_critical_wavenumber(zeta, out[13])
-        ent = longitudinal_matrix_entries(x1, mu, zeta, dzeta, ds, dprs, dps, out[10], out[11], out[12], out[13], d)
+        k_perp = transverse_critical_wavenumber(zeta, out[O_eta_star])
+        ent = longitudinal_matrix_entries(x1, mu, zeta, dzeta, ds, dprs, dps, out[O_Dpp_star], out[O_L_star], out[O_lambda_star], out[O_eta_star], d)
         k_par, ok = _longitudinal_critical_k(ent, k_perp)
         if not ok:
             status |= st.STABILITY_UNBOUNDED
     else:
         k_perp = 0.0
         k_par = 0.0
-    out[30] = k_perp
-    out[31] = k_par
-    out[32] = dzeta
-    out[33] = dgamma
+    out[O_k_perp_c] = k_perp
+    out[O_k_par_c] = k_par
+    out[O_dzeta_dx1] = dzeta
+    out[O_dgamma_dx1] = dgamma
     for k in range(_N_OUT):
         if not math.isfinite(out[k]):
             status |= st.NONFINITE

@@ -52,6 +52,8 @@ OUTPUT_META: dict[str, tuple[str, str, str]] = {
     "eta": ("shear viscosity", "sqrt(m2 T) / sigma2^(d-1)", "GMD06 (A22)-(A26)"),
     "kappa": ("thermal conductivity", _U_D, "GMD06 (2.18)"),
     "L_p": ("heat-flow coefficient of grad p", _U_DP, "GMD06 (2.20)"),
+    "kappa_bar": ("kappa + n L_p: coefficient of grad T when J_q is written with grad T, grad n, j1",
+                  _U_D, "GMD06 (2.21)-(2.22)"),
     "P": ("Onsager violation P (first Sonine)", "1", "GMD06 (4.13)"),
     "Q": ("Onsager violation Q", "1", "GMD06 (4.14)"),
     "R": ("Onsager violation R (first Sonine; corrected (4.15), erratum E7)", "1", "GMD06 (4.15)"),

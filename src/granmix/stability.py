@@ -312,21 +312,21 @@ def _entries_from(result, d):
 
 
 def _track(values, vectors):
-    """Reorder eigenvalues along the k axis so that each column is a continuous branch."""
+    """Reorder eigenvalues along the k axis so that each column is a continuous branch.
+
+    Each step assigns the new eigenvalues to the branches by minimal total distance to the
+    branches' linear extrapolation from the two previous wave numbers (the previous value at
+    the first step), so that crossing or merging real branches keep their identity even on a
+    coarse grid.
+    """
     out_v = values.copy()
     out_w = vectors.copy()
-    perms = [list(p) for p in permutations(range(values.shape[-1]))]
+    perms = np.array(list(permutations(range(values.shape[-1]))))
     for j in range(1, values.shape[-2]):
-        prev = out_v[..., j - 1, :]
-        best = None
-        for p in perms:
-            cost = np.sum(np.abs(values[..., j, p] - prev), axis=-1)
-            if best is None:
-                best_cost, best = cost, np.broadcast_to(np.array(p), prev.shape).copy()
-            else:
-                better = cost < best_cost
-                best_cost = np.where(better, cost, best_cost)
-                best[better] = p
+        pred = out_v[..., j - 1, :] if j == 1 else 2.0 * out_v[..., j - 1, :] - out_v[..., j - 2, :]
+        cand = values[..., j, :][..., perms]  # (..., n_perm, n_modes)
+        cost = np.sum(np.abs(cand - pred[..., None, :]), axis=-1)
+        best = perms[np.argmin(cost, axis=-1)]  # (..., n_modes)
         out_v[..., j, :] = np.take_along_axis(values[..., j, :], best, axis=-1)
         out_w[..., j, :, :] = np.take_along_axis(vectors[..., j, :, :], best[..., None, :], axis=-1)
     return out_v, out_w

@@ -182,14 +182,16 @@ def _dot(a, b):
 
 
 def named_integrands(p: Mapping[str, float], pair: str = "ij", part: str = "total",
-                     linear: bool = True) -> dict:
+                     linear: bool = True, weight: str = "M") -> dict:
     """Numpy integrands (functions of v1, v2, s, v1p, v2p) of the named integrals.
 
     ``p`` holds d, m_i, m_j, T_i, T_j, c_i, c_j (for pair='ii' only the i values are used).
     ``part``: 'total' (with the given c's), or the coefficient of c^0, c_i or c_j
     ('c0', 'ci', 'cj') of the integral linearized in the cumulants.
     The moment integrals with ``linear`` use W_i W_j -> W_i + W_j − 1.
-    The *_self integrands are meaningful for pair='ii' only.
+    The *_self integrands are meaningful for pair='ii' only.  ``weight='f'``: the trial
+    functions carry the HCS weight f_k X_k instead of f_{k,M} X_k (linearized like the
+    moment integrals when ``linear``).
     """
     dim = int(p["d"])
     mi, Ti, ci = p["m_i"], p["T_i"], p["c_i"]
@@ -250,39 +252,47 @@ def named_integrands(p: Mapping[str, float], pair: str = "ij", part: str = "tota
     def fourth_moment(v1, v2, s, v1p, v2p):
         return weights(v1, v2)[2] * (_sq(v1p) ** 2 - _sq(v1) ** 2)
 
+    def w_first(v1, v2):   # G-side weight W_j (and the trial's own W_i for weight 'f')
+        w = weights(v1, v2)
+        return w[2] if weight == "f" else w[1]
+
+    def w_second(v1, v2):
+        w = weights(v1, v2)
+        return w[2] if weight == "f" else w[0]
+
     # ψ·J[F,G]: first slot F = φ_i X_i(v1), G = φ_j W_j ; second: F = φ_i W_i, G = φ_j X_j(v2)
     def mass_first(v1, v2, s, v1p, v2p):
-        return weights(v1, v2)[1] * mi * (_dot(v1, v1p) - _sq(v1))
+        return w_first(v1, v2) * mi * (_dot(v1, v1p) - _sq(v1))
 
     def mass_second(v1, v2, s, v1p, v2p):
-        return weights(v1, v2)[0] * mi * (_dot(v2, v1p) - _dot(v2, v1))
+        return w_second(v1, v2) * mi * (_dot(v2, v1p) - _dot(v2, v1))
 
     def viscosity_first(v1, v2, s, v1p, v2p):
         X = R(v1, mi)
-        return weights(v1, v2)[1] * (c2(X, R(v1p, mi)) - c2(X, R(v1, mi)))
+        return w_first(v1, v2) * (c2(X, R(v1p, mi)) - c2(X, R(v1, mi)))
 
     def viscosity_second(v1, v2, s, v1p, v2p):
         X = R(v2, mj)
-        return weights(v1, v2)[0] * (c2(X, R(v1p, mi)) - c2(X, R(v1, mi)))
+        return w_second(v1, v2) * (c2(X, R(v1p, mi)) - c2(X, R(v1, mi)))
 
     def heat_first(v1, v2, s, v1p, v2p):
         X = S(v1, mi, Ti)[:, None] * v1
-        return weights(v1, v2)[1] * (_dot(X, S(v1p, mi, Ti)[:, None] * v1p)
+        return w_first(v1, v2) * (_dot(X, S(v1p, mi, Ti)[:, None] * v1p)
                                       - _dot(X, S(v1, mi, Ti)[:, None] * v1))
 
     def heat_second(v1, v2, s, v1p, v2p):
         X = S(v2, mj, Tj)[:, None] * v2
-        return weights(v1, v2)[0] * (_dot(X, S(v1p, mi, Ti)[:, None] * v1p)
+        return w_second(v1, v2) * (_dot(X, S(v1p, mi, Ti)[:, None] * v1p)
                                       - _dot(X, S(v1, mi, Ti)[:, None] * v1))
 
     def heat_mass_first(v1, v2, s, v1p, v2p):
         X = v1
-        return weights(v1, v2)[1] * (_dot(X, S(v1p, mi, Ti)[:, None] * v1p)
+        return w_first(v1, v2) * (_dot(X, S(v1p, mi, Ti)[:, None] * v1p)
                                       - _dot(X, S(v1, mi, Ti)[:, None] * v1))
 
     def heat_mass_second(v1, v2, s, v1p, v2p):
         X = v2
-        return weights(v1, v2)[0] * (_dot(X, S(v1p, mi, Ti)[:, None] * v1p)
+        return w_second(v1, v2) * (_dot(X, S(v1p, mi, Ti)[:, None] * v1p)
                                       - _dot(X, S(v1, mi, Ti)[:, None] * v1))
 
     for f in (second_moment, fourth_moment, mass_first, mass_second, viscosity_first,
@@ -306,29 +316,29 @@ def _pair_args(p, pair):
 
 def mc_named(p: Mapping[str, float], pair: str = "ij", names: Sequence[str] = NAMES,
              part: str = "total", n: int = 2_000_000, seed: int = 0, method: str = "cosine",
-             linear: bool = True):
+             linear: bool = True, weight: str = "M"):
     """MC values (dimensional: times n_i n_j σ^{d−1}) of the named integrals.
 
     ``p`` needs d, m_i, m_j, T_i, T_j, n_i, n_j, c_i, c_j, sigma, alpha.
     Returns {name: (value, standard error)}.
     """
     args, pref = _pair_args(p, pair)
-    fns = named_integrands(p, pair, part, linear)
+    fns = named_integrands(p, pair, part, linear, weight)
     mean, se = mc_average([fns[k] for k in names], *args, n=n, seed=seed, method=method)
     return {k: (pref * m, pref * e) for k, m, e in zip(names, mean, se)}
 
 
 def quad_named(p: Mapping[str, float], pair: str = "ij", names: Sequence[str] = NAMES,
-               part: str = "total", linear: bool = True, **kw):
+               part: str = "total", linear: bool = True, weight: str = "M", **kw):
     """Deterministic-quadrature values (dimensional) of the named integrals: {name: value}."""
     args, pref = _pair_args(p, pair)
-    fns = named_integrands(p, pair, part, linear)
+    fns = named_integrands(p, pair, part, linear, weight)
     vals = quad_average([fns[k] for k in names], *args, **kw)
     return {k: pref * v for k, v in zip(names, vals)}
 
 
 # ---------------------------------------------------------------------------------------
-def _symbolic(name: str, pair: str, dim: int, linear: bool = True):
+def _symbolic(name: str, pair: str, dim: int, linear: bool = True, weight: str = "M"):
     from . import integrals as I
 
     if name == "second_moment":
@@ -337,18 +347,25 @@ def _symbolic(name: str, pair: str, dim: int, linear: bool = True):
         return I.fourth_moment(pair, dim, linear)
     kind, which = name.rsplit("_", 1)
     if which == "first":
-        return I.first_ij(kind, dim, linear)
+        return I.first_ij(kind, dim, linear, weight=weight)
     if which == "second":
-        return I.second_ij(kind, dim, linear)
-    return I.self_ii(kind, dim, linear)
+        return I.second_ij(kind, dim, linear, weight=weight)
+    return I.self_ii(kind, dim, linear, weight=weight)
 
 
-def symbolic_value(name: str, p: Mapping[str, float], pair: str = "ij", linear: bool = True):
-    """Numerical value of the symbolic result for the named integral at parameters ``p``."""
+def symbolic_value(name: str, p: Mapping[str, float], pair: str = "ij", linear: bool = True,
+                   general_d: bool = False, weight: str = "M"):
+    """Numerical value of the symbolic result for the named integral at parameters ``p``.
+
+    With ``general_d`` the general-d expression is derived and d = p['d'] substituted;
+    otherwise the integral is derived directly for the integer dimension.
+    """
     from . import integrals as I
 
     dim = int(p["d"])
-    e = _symbolic(name, pair, dim, linear)
+    e = _symbolic(name, pair, I.d if general_d else dim, linear, weight)
+    if general_d:
+        e = e.subs(I.d, dim)
     vals = {I.m_i: p["m_i"], I.T_i: p["T_i"], I.n_i: p["n_i"], I.c_i: p["c_i"],
             I.m_j: p.get("m_j", 1.0), I.T_j: p.get("T_j", 1.0), I.n_j: p.get("n_j", 1.0),
             I.c_j: p.get("c_j", 0.0), I.sigma_ij: p["sigma"], I.sigma_ii: p["sigma"],

@@ -451,11 +451,46 @@ def rational_combine(params, dct, subs: dict, gens):
             cache[key] = ND[a][which] ** e
         return cache[key]
 
-    num = P.zero
+    # atoms whose numerator and denominator are monomials are handled by exponent
+    # arithmetic; terms are grouped by the exponents of the remaining ("expensive") atoms
+    def as_monomial(poly):
+        if len(poly) != 1:
+            return None
+        (mon, cf), = poly.items()
+        return mon, cf
+
+    cheap = {}
+    for a in range(nat):
+        mn, md = as_monomial(ND[a][0]), as_monomial(ND[a][1])
+        if mn is not None and md is not None:
+            cheap[a] = (mn, md)
+    expensive = [a for a in range(nat) if a not in cheap]
+    ngens = len(P.gens)
+    groups: dict = {}
     for ex, coeff in items:
-        t = P.ground_new(coeff)
-        for a in range(nat):
-            t = t * pw(a, 0, ex[a] - emin[a]) * pw(a, 1, emax[a] - ex[a])
+        mon = [0] * ngens
+        cf = coeff
+        for a, ((mn, cn), (md, cd)) in cheap.items():
+            en, ed = ex[a] - emin[a], emax[a] - ex[a]
+            if en:
+                cf *= cn ** en
+                for g_, k_ in enumerate(mn):
+                    mon[g_] += k_ * en
+            if ed:
+                cf *= cd ** ed
+                for g_, k_ in enumerate(md):
+                    mon[g_] += k_ * ed
+        gkey = tuple(ex[a] for a in expensive)
+        grp = groups.setdefault(gkey, {})
+        mon = tuple(mon)
+        grp[mon] = grp.get(mon, QQ(0)) + cf
+    num = P.zero
+    for gkey, grp in groups.items():
+        t = P.from_dict({k_: v for k_, v in grp.items() if v})
+        if not t:
+            continue
+        for a, e in zip(expensive, gkey):
+            t = t * pw(a, 0, e - emin[a]) * pw(a, 1, emax[a] - e)
         num += t
     # denominator as a list of irreducible factors with multiplicities
     den_factors: dict = {}

@@ -200,20 +200,36 @@ def _contract(kind: str, a: E.Vec, b: E.Vec, mk, Tk, dim):
     raise ValueError(f"unknown kind {kind!r}; choose from {sorted(KINDS)}")
 
 
-def _first_integrand(kind, dim):
-    # ∫ ψ ⊙ J_ij[f_iM X_i, f_j]: F = φ_i X_i(v1),  G = φ_j W_j(v2)
+def _trial_weight(weight, v, a, c, dim):
+    if weight == "M":
+        return 1
+    if weight == "f":
+        return _W(v, a, c, dim)
+    raise ValueError("weight must be 'M' (Maxwellian f_M X) or 'f' (HCS reference f X)")
+
+
+def _first_integrand(kind, dim, weight="M"):
+    # ∫ ψ ⊙ J_ij[f_iM X_i, f_j]: F = φ_i X_i(v1) (× W_i for weight 'f'),  G = φ_j W_j(v2)
     return ((_contract(kind, E.V1P, E.V1, m_i, T_i, dim) - _contract(kind, E.V1, E.V1, m_i, T_i, dim))
-            * _W(E.V2, E.a2, c_j, dim))
+            * _W(E.V2, E.a2, c_j, dim) * _trial_weight(weight, E.V1, E.a1, c_i, dim))
 
 
-def _second_integrand(kind, dim):
-    # ∫ ψ ⊙ J_ij[f_i, f_jM X_j]: F = φ_i W_i(v1),  G = φ_j X_j(v2)
+def _second_integrand(kind, dim, weight="M"):
+    # ∫ ψ ⊙ J_ij[f_i, f_jM X_j]: F = φ_i W_i(v1),  G = φ_j X_j(v2) (× W_j for weight 'f')
     return ((_contract(kind, E.V1P, E.V2, m_j, T_j, dim) - _contract(kind, E.V1, E.V2, m_j, T_j, dim))
-            * _W(E.V1, E.a1, c_i, dim))
+            * _W(E.V1, E.a1, c_i, dim) * _trial_weight(weight, E.V2, E.a2, c_j, dim))
 
 
-@disk_cache
-def first_ij(kind: str, dim=d, linear: bool = True, pair: str = "ij") -> sp.Expr:
+_WEIGHT_DOC = """
+    ``weight='M'`` (default): Maxwellian-weighted trial function f_{k,M} X_k (standard first
+    Sonine approximation); the result is then automatically linear in the cumulants and
+    ``linear`` has no effect.  ``weight='f'``: trial function f_k X_k with the HCS reference
+    distribution (cumulant included; "modified Sonine" scheme); then ``linear`` drops the
+    c_i c_j (or c_i²) terms.
+"""
+
+
+def first_ij(kind: str, dim=d, linear: bool = True, pair: str = "ij", weight: str = "M") -> sp.Expr:
     """∫dv1 ψ(V1) ⊙ J_ij[f_{i,M} X_i, f_j]   (trial function in the first slot).
 
     kind='mass':      ∫ m_i V1 · J_ij[f_{i,M} V1, f_j]
@@ -222,11 +238,15 @@ def first_ij(kind: str, dim=d, linear: bool = True, pair: str = "ij") -> sp.Expr
     kind='heat_mass': ∫ S_i(V1) V1 · J_ij[f_{i,M} V1, f_j]
     """
     dim = sp.sympify(dim)
-    return collision_integral(_first_integrand(kind, dim), pair, dim, linear)
+    return _first_ij(kind, dim, pair, weight, bool(linear) if weight == "f" else False)
 
 
 @disk_cache
-def second_ij(kind: str, dim=d, linear: bool = True, pair: str = "ij") -> sp.Expr:
+def _first_ij(kind, dim, pair, weight, linear):
+    return collision_integral(_first_integrand(kind, dim, weight), pair, dim, linear)
+
+
+def second_ij(kind: str, dim=d, linear: bool = True, pair: str = "ij", weight: str = "M") -> sp.Expr:
     """∫dv1 ψ(V1) ⊙ J_ij[f_i, f_{j,M} X_j]   (trial function of species j, second slot).
 
     kind='mass':      ∫ m_i V1 · J_ij[f_i, f_{j,M} V2]
@@ -235,19 +255,32 @@ def second_ij(kind: str, dim=d, linear: bool = True, pair: str = "ij") -> sp.Exp
     kind='heat_mass': ∫ S_i(V1) V1 · J_ij[f_i, f_{j,M} V2]
     """
     dim = sp.sympify(dim)
-    return collision_integral(_second_integrand(kind, dim), pair, dim, linear)
+    return _second_ij(kind, dim, pair, weight, bool(linear) if weight == "f" else False)
 
 
 @disk_cache
-def self_ii(kind: str, dim=d, linear: bool = True) -> sp.Expr:
+def _second_ij(kind, dim, pair, weight, linear):
+    return collision_integral(_second_integrand(kind, dim, weight), pair, dim, linear)
+
+
+def self_ii(kind: str, dim=d, linear: bool = True, weight: str = "M") -> sp.Expr:
     """Self combination ∫ ψ ⊙ (J_ii[f_{i,M} X_i, f_i] + J_ii[f_i, f_{i,M} X_i]).
 
     (= −∫ψ ⊙ [L_i X_i]_self, the part of the linearized operator from i–i collisions.)
     kind='mass' gives 0 identically (momentum conservation).
     """
     dim = sp.sympify(dim)
-    integrand = _first_integrand(kind, dim) + _second_integrand(kind, dim)
+    return _self_ii(kind, dim, weight, bool(linear) if weight == "f" else False)
+
+
+@disk_cache
+def _self_ii(kind, dim, weight, linear):
+    integrand = _first_integrand(kind, dim, weight) + _second_integrand(kind, dim, weight)
     return collision_integral(integrand, "ii", dim, linear)
+
+
+for _f in (first_ij, second_ij, self_ii):
+    _f.__doc__ += _WEIGHT_DOC
 
 
 def mass_first_ij(dim=d, linear=True):

@@ -177,7 +177,8 @@ def hcs(
     for k in names:
         row = [k, f"{result[k]['value']:.5f}", f"{result[k]['err']:.5f}"]
         if th is not None:
-            val = tvals.get(k) if isinstance(tvals, dict) else None
+            tk = {"T1_over_T": "gamma1", "T2_over_T": "gamma2"}.get(k, k)
+            val = tvals.get(tk) if isinstance(tvals, dict) else None
             row.append("n/a" if val is None else f"{float(val):.5f}")
         tab.add_row(*row)
     con = Console()
@@ -277,6 +278,7 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                         alpha12=0.9, dimension=dimension, cumulants=True)
     theory_ok = theory_ok is not None and "error" not in theory_ok
     k = 0
+    dist_ds = None
     with ctx:
         for mr in mass_ratios:
             for a in alphas:
@@ -285,6 +287,8 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                                   seed=seed + k, duration=hcs_duration, executor=executor,
                                   max_workers=workers)
                 k += 1
+                if a == min(alphas) and (dist_ds is None or mr == max(mass_ratios)):
+                    dist_ds = ds
                 row = {"mass_ratio": mr, "alpha": a, "x1": x1, "size_ratio": size_ratio}
                 for q in ("gamma", "c1", "c2", "zeta_star"):
                     row[q] = float(ds[q])
@@ -324,6 +328,9 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                     row = {"mass_ratio": mr, "alpha": a, "x1_eta": x1,
                            "D": float(dd.D), "D_err": float(dd.D_err),
                            "D_gk": float(dd.D_gk), "D_gk_err": float(dd.D_gk_err),
+                           "D_vacf_tail_ratio": float(dd.attrs["vacf_tail_ratio"]),
+                           "D_segment_length": float(dd.attrs["segment_length"]),
+                           "eta_tail_fraction": float(dv.attrs["tail_fraction"]),
                            "gamma_tracer": float(dd.gamma),
                            "gamma_tracer_err": float(dd.gamma_err),
                            "eta": float(dv.eta), "eta_err": float(dv.eta_err),
@@ -347,6 +354,8 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                "wall_time_s": wall}
     (out / "results.json").write_text(json.dumps(_jsonable(results), indent=2))
     _plot_hcs(plt, out, hcs_rows, mass_ratios)
+    if dist_ds is not None:
+        _plot_distribution(plt, out, dist_ds)
     if tr_rows:
         _plot_transport(plt, out, tr_rows, dimension)
     _write_summary(out, results)
@@ -387,6 +396,27 @@ def _plot_hcs(plt, out, rows, mass_ratios):
     axes[0].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out / "hcs_gamma_cumulants.png", dpi=120)
+    plt.close(fig)
+
+
+def _plot_distribution(plt, out, ds):
+    fig, ax = plt.subplots(figsize=(6, 4.4))
+    c = ds.c.values
+    for sp in (1, 2):
+        ax.errorbar(c, ds.phi.sel(species=sp).values, yerr=ds.phi_err.sel(species=sp).values,
+                    fmt="o", ms=3, capsize=2, label=f"DSMC species {sp}")
+        ax.plot(c, ds.phi_sonine.sel(species=sp).values, "-",
+                label=f"first Sonine, c{sp} = {float(ds['c' + str(sp)]):.3f}")
+    ax.plot(c, ds.phi_maxwell.values, "k:", label="Maxwellian")
+    ax.set_yscale("log")
+    ax.set_xlabel("c = |V| / sqrt(2 T_i / m_i)")
+    ax.set_ylabel("phi_i(c)")
+    a = ds.attrs
+    ax.set_title(f"HCS, m1/m2={a['mass_ratio']:g}, x1={a['x1']:g}, alpha={a['alpha12']:g}",
+                 fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out / "velocity_distributions.png", dpi=120)
     plt.close(fig)
 
 
@@ -465,3 +495,8 @@ def _write_summary(out, res):
                 f"{_fmt(r['eta'], r['eta_err'])} | {_fmt(r.get('theory_eta_cumulants'))} | "
                 f"{_fmt(r.get('theory_eta_maxwellian'))} |")
     (out / "summary.md").write_text("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":  # python -m granmix.dsmc.cli {hcs,validate} ...
+    app.command("validate")(validate_command)
+    app()

@@ -470,7 +470,7 @@ def measure_shear_viscosity(mass_ratio: float = 1.0, size_ratio: float = 1.0,
     delete-one jackknife over all ``runs * relaxations`` relaxations.  The sign of
     eps alternates between successive relaxations.
 
-    The response is nonlinear at O(eps^2) relative (about -0.17 eps^2 for elastic
+    The response is nonlinear at O(eps^2) relative (about -0.13 eps^2 for elastic
     hard spheres); with ``extrapolate=True`` (default) half of the relaxations use
     2 eps and ``eta = (4 eta(eps) - eta(2 eps))/3`` removes that term (Richardson);
     ``eta_eps`` and ``eta_2eps`` are reported too.

@@ -1,0 +1,295 @@
+r"""Analysis commands of the ``granmix`` CLI: ``figures``, ``modes`` and ``onsager``.
+
+:func:`register` is called by :mod:`granmix.cli` once its ``app`` exists.  The commands
+only format what :func:`granmix.evaluate`, :mod:`granmix.stability`,
+:mod:`granmix.onsager` and :mod:`granmix.figures` compute.  Input errors are reported
+as one line on stderr with exit code 2 (``granmix.cli.InputError``).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import List, Optional
+
+import numpy as np
+import typer
+
+__all__ = ["register", "ONSAGER_MEANINGS"]
+
+ONSAGER_MEANINGS = {
+    "L11": "L_11 = m1 m2 rho1 rho2 D / rho^2, (4.6)",
+    "L12": "L_12 = -L_11, (4.6)",
+    "L21": "L_21 from the 1<->2 swapped mixture; Onsager: L_12 = L_21",
+    "L22": "L_22 = -L_21 (species-2 view), (4.6)",
+    "L1q": "L_1q = rho T D', coefficient of grad T / T^2 in j_1, (4.6)",
+    "Lq1": "L_q1 = T^2 rho1 rho2 D''/(n rho) - (5/2) T rho1 rho2 (m2-m1) D / rho^2, (4.7); Onsager: = L_1q",
+    "Lq2": "L_q2 from the swapped mixture; (4.7): L_q2 = -L_q1",
+    "Lqq": "L_qq = lambda - (5/2) rho (m2-m1) D'/(m1 m2), (4.7)",
+    "C_p": "C_p, coefficient of grad p in j_1, (4.8); Onsager: 0",
+    "C_p_prime": "C_p', coefficient of grad p in J_q, (4.9) with erratum E6; Onsager: 0",
+    "P": "P, violation of L_1q = L_q1 in the first Sonine approximation (d''_i = 0), (4.13)",
+    "Q": "Q = nu0 C_p, violation of C_p = 0, (4.14)",
+    "R": "R, violation of C_p' = 0, first Sonine; corrected (4.15), (1+mu)/mu [gamma1-1+mu(1-gamma2)] Q",
+    "R_printed": "R as printed in GMD06 (4.15), (1+mu)/mu (gamma1 - mu gamma2) Q (for comparison only)",
+    "P_full": "violation of L_1q = L_q1 with the second-Sonine D'' (4.10) (not 0 at alpha = 1: D' is first Sonine)",
+    "R_full": "2 (m1+m2) nu0 C_p' / ((d+2) T): violation of C_p' = 0 with the second-Sonine heat flux",
+}
+
+
+def _state_inputs(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, m2, sigma2, n, T, dimension):
+    from .cli import _check, _fail, _restitution
+
+    a11, a22, a12 = _restitution(alpha, alpha11, alpha22, alpha12)
+    if alpha is not None:
+        _check("alpha", alpha)
+    inputs = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, alpha11=a11, alpha22=a22, alpha12=a12,
+                  m2=m2, sigma2=sigma2, n=n, T=T)
+    for k, v in inputs.items():
+        inputs[k] = _check(k, v)
+    if dimension not in (2, 3):
+        _fail(f"invalid --dimension={dimension}: must be 2 (disks) or 3 (spheres)")
+    return inputs
+
+
+def _num(v):
+    v = float(v)
+    return v if math.isfinite(v) else None
+
+
+def _fmt(v) -> str:
+    v = float(v)
+    if math.isnan(v):
+        return "nan"
+    if math.isinf(v):
+        return "inf" if v > 0 else "-inf"
+    return f"{v:.6g}"
+
+
+def _title(inputs, dimension, cumulants, equipartition):
+    from . import __version__
+
+    return (f"granmix {__version__}: mu={inputs['mass_ratio']:g} omega={inputs['size_ratio']:g} "
+            f"x1={inputs['x1']:g} alpha11={inputs['alpha11']:g} alpha22={inputs['alpha22']:g} "
+            f"alpha12={inputs['alpha12']:g}  (d={dimension}, "
+            f"{'with' if cumulants else 'without'} cumulants{', equipartition' if equipartition else ''})")
+
+
+# typer option factories (the same state options as ``granmix coefficients``)
+def _opt(default, flag, help_, metavar="FLOAT"):
+    return typer.Option(default, flag, metavar=metavar, help=help_)
+
+
+def figures_command(
+    out: Path = typer.Option(..., "--out", "-o", help="output directory (created)"),
+    fmt: Optional[List[str]] = typer.Option(None, "--format", "-f",
+                                            help="image format, repeatable (default: png and pdf)"),
+):
+    """Draw GMD06 Figs. 1-10 (images, CSV of the plotted data, JSON of the conditions)."""
+    from . import figures
+    from .cli import _fail
+
+    formats = [f.lower().lstrip(".") for f in (fmt or ["png", "pdf"])]
+    ok = figures.supported_formats()
+    bad = [f for f in formats if f not in ok]
+    if bad:
+        _fail(f"invalid --format={bad[0]!r}: choose from {', '.join(ok)}")
+    if out.exists() and not out.is_dir():
+        _fail(f"--out {out}: exists and is not a directory")
+    try:
+        written = figures.draw_all(out, formats=tuple(dict.fromkeys(formats)))
+    except OSError as exc:
+        _fail(f"cannot write figures to {out}: {exc.strerror or exc}")
+    for p in written:
+        typer.echo(str(p))
+
+
+def modes_command(
+    mass_ratio: str = _opt(..., "--mass-ratio", "m1/m2 > 0"),
+    size_ratio: str = _opt(..., "--size-ratio", "sigma1/sigma2 > 0"),
+    x1: str = _opt(..., "--x1", "mole fraction of species 1, in (0, 1)"),
+    alpha: Optional[str] = _opt(None, "--alpha", "common restitution coefficient, in (0, 1]"),
+    alpha11: Optional[str] = _opt(None, "--alpha11", "restitution 1-1, in (0, 1]"),
+    alpha22: Optional[str] = _opt(None, "--alpha22", "restitution 2-2, in (0, 1]"),
+    alpha12: Optional[str] = _opt(None, "--alpha12", "restitution 1-2, in (0, 1]"),
+    m2: str = _opt("1", "--m2", "mass of species 2 (unit of mass)"),
+    sigma2: str = _opt("1", "--sigma2", "diameter of species 2 (unit of length)"),
+    n: str = _opt("1", "--n", "total number density"),
+    T: str = _opt("1", "--T", "temperature, k_B = 1"),
+    dimension: int = typer.Option(3, "--dimension", "-d", help="3 (spheres) or 2 (disks)"),
+    cumulants: bool = typer.Option(True, "--cumulants/--no-cumulants", help="include the HCS cumulants c_i"),
+    equipartition: bool = typer.Option(False, "--equipartition", help="force T1 = T2 (gamma = 1)"),
+    kmax: str = _opt("1.5", "--kmax", "largest reduced wave number k l_H (> 0)"),
+    nk: int = typer.Option(31, "--nk", help="number of wave numbers from 0 to kmax (>= 2)"),
+    plot: Optional[Path] = typer.Option(None, "--plot", help="save the dispersion relation (png, pdf, svg, ...)"),
+    as_json: bool = typer.Option(False, "--json", help="print JSON instead of a table"),
+):
+    """Hydrodynamic modes s(k) of the HCS (GMD06 Sec. V), critical wave numbers, stable box."""
+    from . import stability
+    from .api import evaluate
+    from .cli import _fail
+
+    inputs = _state_inputs(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, m2, sigma2, n, T,
+                           dimension)
+    try:
+        kmax_v = float(kmax)
+    except ValueError:
+        kmax_v = float("nan")
+    if not (math.isfinite(kmax_v) and kmax_v > 0):
+        _fail(f"invalid kmax={kmax!r}: must be a finite number in (0, inf)")
+    if not 2 <= nk <= 10001:
+        _fail(f"invalid nk={nk}: must be an integer in [2, 10001]")
+    if plot is not None:
+        from . import figures
+
+        suffix = plot.suffix.lstrip(".").lower()
+        if suffix not in figures.supported_formats():
+            _fail(f"invalid --plot {plot}: the file suffix must be one of {', '.join(figures.supported_formats())}")
+    r = evaluate(**inputs, dimension=dimension, cumulants=cumulants, equipartition=equipartition)
+    status_text = str(r["status_text"].values)
+    if not math.isfinite(float(r["zeta_star"])):
+        _fail(f"no homogeneous cooling state for these inputs (status {status_text})")
+    k = np.linspace(0.0, kmax_v, nk)
+    # Track the branches on a refined grid (nearest-neighbour tracking can swap two real
+    # branches between widely spaced k) and report every m-th point.
+    m = max(1, -(-2000 // (nk - 1)))
+    s, _ = stability.longitudinal_modes(r, np.linspace(0.0, kmax_v, (nk - 1) * m + 1))
+    s = s[::m]
+    s_perp = np.asarray(stability.transverse_mode(k, float(r["zeta_star"]), float(r["eta_star"])), dtype=float)
+    kperp, kpar = float(r["k_perp_c"]), float(r["k_par_c"])
+    lam_perp = float(stability.critical_wavelength(kperp)) if math.isfinite(kperp) else float("nan")
+    lam_par = float(stability.critical_wavelength(kpar)) if math.isfinite(kpar) else float("nan")
+    box_lh, box = (float(v) for v in stability.max_stable_box(r))
+    box_sigma2 = box / inputs["sigma2"]
+    sig12 = 0.5 * (inputs["size_ratio"] + 1.0) * inputs["sigma2"]
+    l_h = float(stability.mean_free_path(inputs["n"], sig12, dimension))
+    if plot is not None:
+        from . import figures
+
+        data = figures.dispersion_data(r, np.linspace(0.0, kmax_v, max(nk, 401)))
+        try:
+            figures.render(data, plot)
+        except OSError as exc:
+            _fail(f"cannot write {plot}: {exc.strerror or exc}")
+    if as_json:
+        payload = {
+            "inputs": inputs,
+            "approximation": {"dimension": dimension, "cumulants": cumulants, "equipartition": equipartition},
+            "status": status_text,
+            "status_code": int(r["status"]),
+            "zeta_star": _num(r["zeta_star"]),
+            "eta_star": _num(r["eta_star"]),
+            "k": [float(v) for v in k],
+            "longitudinal_real": [[float(v) for v in row] for row in s.real],
+            "longitudinal_imag": [[float(v) for v in row] for row in s.imag],
+            "transverse": [float(v) for v in s_perp],
+            "k_perp_c": _num(kperp),
+            "k_par_c": _num(kpar),
+            "critical_wavelength_perp_over_lH": _num(lam_perp),
+            "critical_wavelength_par_over_lH": _num(lam_par),
+            "max_stable_box_over_lH": _num(box_lh),
+            "max_stable_box_over_sigma2": _num(box_sigma2),
+            "mean_free_path_lH_over_sigma2": _num(l_h / inputs["sigma2"]),
+            "notes": "k in units of 1/l_H, l_H = 1/(sqrt(pi) n sigma12^(d-1)); s in units of nu_H = v0/l_H; "
+                     "null = not finite (inf for an elastic system: no instability)",
+        }
+        typer.echo(json.dumps(payload, indent=2))
+        if plot is not None:
+            typer.echo(f"wrote {plot}", err=True)
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    console = Console(width=160, markup=False, highlight=False)
+    table = Table(title=_title(inputs, dimension, cumulants, equipartition)
+                  + f"\nstatus: {status_text}; zeta*={_fmt(r['zeta_star'])}, eta*={_fmt(r['eta_star'])}",
+                  title_justify="left")
+    table.add_column("k l_H", justify="right")
+    for j in range(4):
+        table.add_column(f"Re s{j + 1}", justify="right")
+        table.add_column(f"Im s{j + 1}", justify="right")
+    table.add_column("s_perp", justify="right")
+    for i in range(k.size):
+        row = [_fmt(k[i])]
+        for j in range(4):
+            row += [_fmt(s[i, j].real), _fmt(s[i, j].imag)]
+        table.add_row(*row, _fmt(s_perp[i]))
+    console.print(table)
+    console.print("s1..s4: longitudinal modes (rho, theta, Pi, w_par), tracked in k; at k = 0 they are "
+                  "(-zeta*/2, 0, 0, +zeta*/2), eq. (5.14). s_perp = zeta*/2 - eta* k^2 (twice, shear), eq. (5.6).")
+    console.print(f"k_perp_c = {_fmt(kperp)}   (shear modes grow for k < k_perp_c, eq. (5.25))")
+    console.print(f"k_par_c  = {_fmt(kpar)}   (largest k with a growing longitudinal mode)")
+    console.print(f"critical wavelength 2 pi/k_c: {_fmt(lam_perp)} l_H (shear), {_fmt(lam_par)} l_H (longitudinal)")
+    console.print(f"largest linearly stable periodic box: L_max = {_fmt(box_lh)} l_H = {_fmt(box_sigma2)} sigma2 "
+                  f"(l_H = {_fmt(l_h / inputs['sigma2'])} sigma2 at n = {inputs['n']:g})")
+    if plot is not None:
+        console.print(f"wrote {plot}")
+
+
+def onsager_command(
+    mass_ratio: str = _opt(..., "--mass-ratio", "m1/m2 > 0"),
+    size_ratio: str = _opt(..., "--size-ratio", "sigma1/sigma2 > 0"),
+    x1: str = _opt(..., "--x1", "mole fraction of species 1, in (0, 1)"),
+    alpha: Optional[str] = _opt(None, "--alpha", "common restitution coefficient, in (0, 1]"),
+    alpha11: Optional[str] = _opt(None, "--alpha11", "restitution 1-1, in (0, 1]"),
+    alpha22: Optional[str] = _opt(None, "--alpha22", "restitution 2-2, in (0, 1]"),
+    alpha12: Optional[str] = _opt(None, "--alpha12", "restitution 1-2, in (0, 1]"),
+    m2: str = _opt("1", "--m2", "mass of species 2 (unit of mass)"),
+    sigma2: str = _opt("1", "--sigma2", "diameter of species 2 (unit of length)"),
+    n: str = _opt("1", "--n", "total number density"),
+    T: str = _opt("1", "--T", "temperature, k_B = 1"),
+    dimension: int = typer.Option(3, "--dimension", "-d", help="3 (spheres) or 2 (disks)"),
+    cumulants: bool = typer.Option(True, "--cumulants/--no-cumulants", help="include the HCS cumulants c_i"),
+    equipartition: bool = typer.Option(False, "--equipartition", help="force T1 = T2 (gamma = 1)"),
+    as_json: bool = typer.Option(False, "--json", help="print JSON instead of a table"),
+):
+    """Onsager phenomenological coefficients (4.6)-(4.9) and the violations P, Q, R (GMD06 Sec. IV)."""
+    from . import onsager
+    from .api import evaluate
+
+    inputs = _state_inputs(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, m2, sigma2, n, T,
+                           dimension)
+    r = evaluate(**inputs, dimension=dimension, cumulants=cumulants, equipartition=equipartition)
+    status_text = str(r["status_text"].values)
+    c = onsager.phenomenological_coefficients(r)
+    values = {k: float(c[k]) for k in ("L11", "L12", "L21", "L22", "L1q", "Lq1", "Lq2", "Lqq", "C_p", "C_p_prime")}
+    for k in ("P", "Q", "R"):
+        values[k] = float(r[k])
+    values["R_printed"] = float(onsager.onsager_r_printed(float(r["input_mass_ratio"]), float(r["gamma1"]),
+                                                          float(r["gamma2"]), float(r["Q"])))
+    for k in ("P_full", "R_full"):
+        values[k] = float(r[k])
+    if as_json:
+        payload = {
+            "inputs": inputs,
+            "approximation": {"dimension": dimension, "cumulants": cumulants, "equipartition": equipartition},
+            "status": status_text,
+            "status_code": int(r["status"]),
+            "outputs": {k: _num(v) for k, v in values.items()},
+            "meanings": ONSAGER_MEANINGS,
+        }
+        typer.echo(json.dumps(payload, indent=2))
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title=_title(inputs, dimension, cumulants, equipartition) + f"\nstatus: {status_text}",
+                  title_justify="left")
+    table.add_column("quantity")
+    table.add_column("value", justify="right")
+    table.add_column("meaning (GMD06 equation)")
+    for k, v in values.items():
+        table.add_row(k, f"{v:.10g}" if math.isfinite(v) else "nan", ONSAGER_MEANINGS[k])
+    console = Console(width=160, markup=False, highlight=False)
+    console.print(table)
+    console.print("Elastic gases (all alpha = 1): L12 = L21, L1q = Lq1, C_p = C_p' = 0, P = Q = R = 0 "
+                             "(eq. (4.4)); P_full differs from 0 even then, because D' is a first-Sonine and D'' "
+                             "a second-Sonine result.")
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``figures``, ``modes`` and ``onsager`` commands to ``app``."""
+    app.command("figures")(figures_command)
+    app.command("modes")(modes_command)
+    app.command("onsager")(onsager_command)
