@@ -275,7 +275,7 @@ def _point(inp, d, cum, equip, out):
     s11, s22 = size_factors(om, d)
     prm = (mu, s11, s22, mu12, mu21, a11, a22, a12, d)
     # ---- temperature ratio ---------------------------------------------------------------
-    if equip:
+    if equip or (a11 == 1.0 and a22 == 1.0 and a12 == 1.0):
         gamma = 1.0
     else:
         s, ok = _solve_log_gamma(0.0, 0.25, x1, prm, False)
@@ -311,6 +311,10 @@ def _point(inp, d, cum, equip, out):
         dg2 = (bx[3].imag + dgamma * bg[3].imag) / _H
         dc1 = (bx[4].imag + dgamma * bg[4].imag) / _H
         dc2 = (bx[5].imag + dgamma * bg[5].imag) / _H
+    if a11 == 1.0 and a22 == 1.0 and a12 == 1.0:
+        # elastic: the HCS is equilibrium, exactly (suppress O(1e-17) round-off in zeta*)
+        zeta = 0.0
+        dzeta = 0.0
     dx1g1 = g1 + x1 * dg1
     dx1g1sq_c1 = g1 * g1 * c1 + x1 * (2.0 * g1 * dg1 * c1 + g1 * g1 * dc1)
     dx2g2sq_c2 = -g2 * g2 * c2 + x2 * (2.0 * g2 * dg2 * c2 + g2 * g2 * dc2)

@@ -234,6 +234,25 @@ def test_symbolic_vs_quadrature(dim, seed):
             assert abs(sym - q[k]) <= 1e-10 * scale + 1e-13, (pair, k, sym, q[k])
 
 
+@pytest.mark.parametrize("dim", (2, 3))
+def test_modified_sonine_weight_vs_quadrature(dim):
+    # trial functions f_k X_k (with cumulant) instead of f_{k,M} X_k
+    p = cn.random_point(np.random.default_rng(21 + dim), dim)
+    for pair, names in (("ij", IJ_NAMES[2:]), ("ii", II_NAMES[2:])):
+        q = cn.quad_named(p, pair, names, weight="f")
+        for k in names:
+            sym = cn.symbolic_value(k, p, pair, general_d=True, weight="f")
+            scale = abs(q[k]) + 1e-12 * max(abs(v) for v in q.values())
+            assert abs(sym - q[k]) <= 1e-10 * scale + 1e-13, (pair, k, sym, q[k])
+
+
+def test_modified_sonine_single_gas_viscosity():
+    # ∫R:L(f R) = (1 + 23c/32) ∫R:L(f_M R)  =>  ν_η,mod ∝ (1 + 23c/32)/(1 + c/2)
+    assert is_zero(I.self_ii("viscosity", weight="f")
+                   - (1 + sp.Rational(23, 32) * c) / (1 - c / 64) * I.self_ii("viscosity"))
+    assert I.self_ii("mass", weight="f") == 0
+
+
 def test_direct_integer_dimension_matches_general_d():
     p = cn.random_point(np.random.default_rng(7), 3)
     for k in ("heat_second", "viscosity_first", "fourth_moment"):

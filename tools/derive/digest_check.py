@@ -570,6 +570,155 @@ def single_gas_claims(mine):
     return out
 
 
+# =======================================================================================
+# §9: regression table (HCS and the mass-flux / viscosity columns), recomputed
+# =======================================================================================
+#: rows of the digest's §9 table: d, m1/m2, σ1/σ2, x1, α, with_c, T1/T2, c1, c2, ζ*, ν_D*, D*, D_p*, D'*, η*
+TABLE9 = """
+3 4 1 0.2 1 - 1.000000 0 0 0 1.512494 0.661160 -0.198348 0 0.350879
+3 4 1 0.2 0.9 yes 1.152775 -0.007921 -0.028704 0.251580 1.437664 0.853716 -0.255271 0.022335 0.382740
+3 4 1 0.2 0.9 no 1.159307 0 0 0.252006 1.436869 0.856851 -0.254679 0.022333 0.383381
+3 4 1 0.2 0.8 yes 1.357871 0.028757 -0.025341 0.460916 1.361767 1.113459 -0.329458 0.055756 0.421423
+3 4 1 0.2 0.8 no 1.369077 0 0 0.461096 1.361245 1.117307 -0.327684 0.055498 0.422268
+3 4 1 0.2 0.7 yes 1.625655 0.093584 0.000420 0.628639 1.285297 1.448326 -0.425398 0.104031 0.467546
+3 4 1 0.2 0.7 no 1.642008 0 0 0.626608 1.285620 1.445605 -0.419267 0.102175 0.468020
+3 4 1 0.2 0.5 yes 2.378714 0.222914 0.090351 0.847521 1.132012 2.340291 -0.713989 0.267276 0.581817
+3 4 1 0.2 0.5 no 2.410604 0 0 0.835580 1.134370 2.255696 -0.656790 0.241897 0.579284
+3 0.5 1 0.2 1 - 1.000000 0 0 0 2.835926 0.352618 0.031344 0 0.409674
+3 0.5 1 0.2 0.9 yes 0.946688 -0.031426 -0.026408 0.197539 2.660754 0.378454 0.033843 -0.001256 0.429842
+3 0.5 1 0.2 0.9 no 0.943900 0 0 0.198003 2.658225 0.378154 0.033696 -0.001255 0.430155
+3 0.5 1 0.2 0.8 yes 0.894309 -0.035522 -0.019251 0.371779 2.487794 0.406901 0.036576 -0.002733 0.452350
+3 0.5 1 0.2 0.8 no 0.890468 0 0 0.372462 2.484746 0.406371 0.036322 -0.002722 0.452705
+3 0.5 1 0.2 0.7 yes 0.843579 -0.019329 0.011630 0.524496 2.317852 0.438818 0.039645 -0.004486 0.477687
+3 0.5 1 0.2 0.7 no 0.839506 0 0 0.524088 2.315395 0.437885 0.039254 -0.004443 0.477713
+3 0.5 1 0.2 0.5 yes 0.748363 0.054482 0.118010 0.769051 1.988739 0.517597 0.047256 -0.009137 0.539275
+3 0.5 1 0.2 0.5 no 0.744192 0 0 0.761287 1.988649 0.514127 0.046101 -0.008824 0.537172
+3 2 2 0.5 1 - 1.000000 0 0 0 2.363272 0.423142 -0.070524 0 0.357044
+3 2 2 0.5 0.9 yes 0.980133 -0.025185 -0.038073 0.221593 2.249918 0.459516 -0.089027 0.004384 0.372826
+3 2 2 0.5 0.9 no 0.984559 0 0 0.222357 2.248018 0.460176 -0.088579 0.004381 0.373007
+3 2 2 0.5 0.8 yes 0.965338 -0.021993 -0.030267 0.419786 2.134007 0.499575 -0.113537 0.011167 0.390576
+3 2 2 0.5 0.8 no 0.968796 0 0 0.420975 2.132556 0.500269 -0.113177 0.011171 0.390785
+3 2 2 0.5 0.7 yes 0.955208 0.000845 0.013588 0.596461 2.016168 0.543152 -0.147244 0.021780 0.410759
+3 2 2 0.5 0.7 no 0.952703 0 0 0.595909 2.016874 0.542488 -0.147622 0.021808 0.410695
+3 2 2 0.5 0.5 yes 0.947391 0.082171 0.181130 0.888236 1.776693 0.630882 -0.270382 0.067587 0.460676
+3 2 2 0.5 0.5 no 0.919500 0 0 0.874951 1.784800 0.620032 -0.273189 0.066962 0.458616
+2 4 1 0.2 1 - 1.000000 0 0 0 1.134370 0.881546 -0.264464 0 0.552098
+2 4 1 0.2 0.9 yes 1.148353 -0.015702 -0.048842 0.188453 1.078671 1.135899 -0.340878 0.029777 0.591193
+2 4 1 0.2 0.9 no 1.159307 0 0 0.189004 1.077652 1.142468 -0.339572 0.029778 0.592781
+2 4 1 0.2 0.8 yes 1.352317 0.037774 -0.039955 0.345540 1.021568 1.482059 -0.440344 0.074472 0.640006
+2 4 1 0.2 0.8 no 1.369077 0 0 0.345822 1.020933 1.489743 -0.436911 0.073998 0.641862
+2 4 1 0.2 0.7 yes 1.620934 0.130813 0.004972 0.472149 0.963811 1.932585 -0.570058 0.139629 0.699156
+2 4 1 0.2 0.7 no 1.642008 0 0 0.469956 0.964215 1.927474 -0.559023 0.136233 0.699738
+2 4 1 0.2 0.5 yes 2.380392 0.307394 0.149565 0.639330 0.848077 3.158273 -0.975830 0.367818 0.846658
+2 4 1 0.2 0.5 no 2.410604 0 0 0.626685 0.850778 3.007595 -0.875721 0.322529 0.839709
+"""
+TABLE9_COLS = ("T1/T2", "c1", "c2", "zeta*", "nu_D*", "D*", "D_p*", "D'*", "eta*")
+
+
+class HCS:
+    """HCS and first-Sonine mass-flux/viscosity coefficients from this package's integrals,
+    with the digest's scheme (§2.2–2.3, §4, §5; c in the collision integrals when with_c).
+    Units: n = 1, m1 + m2 = 1, σ12 = 1, T = 1."""
+
+    def __init__(self, mine, dd, mratio, sratio, alpha, with_c):
+        self.mine, self.d, self.alpha, self.with_c = mine, dd, alpha, with_c
+        self.m = np.array([mratio / (1 + mratio), 1 / (1 + mratio)])
+        self.sig = np.array([2 * sratio / (1 + sratio), 2 / (1 + sratio)])
+
+    def _args(self, i, j, pair, n, T, c):
+        return (self.d, self.m[i], self.m[j], T[i], T[j], n[i], n[j], c[i], c[j], 1.0, self.alpha,
+                self.sig[i], self.alpha)
+
+    def zetas(self, n, T, c):
+        f = self.mine
+        return np.array([f["zeta_ii"](*self._args(i, 1 - i, "ii", n, T, c))
+                         + f["zeta_ij"](*self._args(i, 1 - i, "ij", n, T, c)) for i in (0, 1)])
+
+    def cumulants(self, n, T):
+        if not self.with_c:
+            return np.zeros(2)
+        f = self.mine
+
+        def res(c):
+            return np.array([f["cum_ii"](*self._args(i, 1 - i, "ii", n, T, c))
+                             + f["cum_ij"](*self._args(i, 1 - i, "ij", n, T, c)) for i in (0, 1)])
+        r0 = res(np.zeros(2))
+        Amat = np.column_stack([res(np.array([1.0, 0.0])) - r0, res(np.array([0.0, 1.0])) - r0])
+        return np.linalg.solve(Amat, -r0)
+
+    def state(self, x1):
+        from scipy.optimize import brentq
+
+        n = np.array([x1, 1 - x1])
+
+        def temps(lt):
+            tau = np.exp(lt)
+            T2 = 1 / (x1 * tau + (1 - x1))
+            return np.array([tau * T2, T2])
+
+        def F(lt):
+            T = temps(lt)
+            z = self.zetas(n, T, self.cumulants(n, T))
+            return z[0] - z[1]
+
+        if self.alpha == 1.0:
+            lt = 0.0
+        else:
+            lt = brentq(F, -8, 8, xtol=1e-14, rtol=1e-14)
+        T = temps(lt)
+        c = self.cumulants(n, T)
+        return n, T, c, self.zetas(n, T, c)[0]
+
+    def coefficients(self, x1, h=1e-5):
+        dd = self.d
+        n, T, c, zeta = self.state(x1)
+        f = self.mine
+        v0 = sqrt(2 * (self.m[0] + self.m[1]) / (self.m[0] * self.m[1]))
+        nu0 = v0
+        zs = zeta / nu0
+        a = self._args(0, 1, "ij", n, T, c)
+        nuD = -(f["mass_first"](*a) - n[0] * T[0] / (n[1] * T[1]) * f["mass_second"](*a)) / (dd * n[0] * T[0]) / nu0
+        gam = T  # T = 1
+        mbar = (n * self.m).sum()
+        Dp = x1 * (gam[0] - self.m[0] / mbar) / (nuD - 1.5 * zs + zs ** 2 / (2 * nuD))
+        Dpr = -zs / (2 * nuD) * Dp
+        # x1-derivatives of the HCS at constant p, T
+        sp_, sm_ = self.state(x1 + h), self.state(x1 - h)
+        dxg = ((x1 + h) * sp_[1][0] - (x1 - h) * sm_[1][0]) / (2 * h)
+        dzeta = (sp_[3] - sm_[3]) / (2 * h) / nu0
+        Dst = (dxg + dzeta * (Dp + Dpr)) / (nuD - zs / 2)
+        # viscosity
+        tau = np.zeros((2, 2))
+        for i in (0, 1):
+            j = 1 - i
+            aii, aij = self._args(i, j, "ii", n, T, c), self._args(i, j, "ij", n, T, c)
+            tau[i, i] = -(f["viscosity_self"](*aii) + f["viscosity_first"](*aij)) / ((dd - 1) * (dd + 2) * n[i] * T[i] ** 2) / nu0
+            tau[i, j] = -f["viscosity_second"](*aij) / ((dd - 1) * (dd + 2) * n[j] * T[j] ** 2) / nu0
+        Amat = tau - zs / 2 * np.eye(2)
+        eta = np.linalg.solve(Amat, n * gam).sum()
+        return dict(zip(TABLE9_COLS, (T[0] / T[1], c[0], c[1], zs, nuD, Dst, Dp, Dpr, eta)))
+
+
+def check_table9(mine, verbose=True):
+    """Max abs deviation per column between the digest's §9 table and a recomputation."""
+    worst = {k: 0.0 for k in TABLE9_COLS}
+    rows = [ln.split() for ln in TABLE9.strip().splitlines()]
+    for r in rows:
+        dd, mr, sr, x1, al = int(r[0]), float(r[1]), float(r[2]), float(r[3]), float(r[4])
+        with_c = r[5] == "yes"
+        ref = dict(zip(TABLE9_COLS, map(float, r[6:])))
+        got = HCS(mine, dd, mr, sr, al, with_c).coefficients(x1)
+        dev = {k: abs(got[k] - ref[k]) for k in TABLE9_COLS}
+        for k in TABLE9_COLS:
+            worst[k] = max(worst[k], dev[k])
+        if verbose and max(dev.values()) > 2e-6:
+            print("  row", " ".join(r[:6]), {k: (round(got[k], 6), ref[k]) for k in TABLE9_COLS if dev[k] > 2e-6})
+    if verbose:
+        print("§9 table: max |recomputed − table| per column: "
+              + ", ".join(f"{k} {v:.1e}" for k, v in worst.items()))
+    return worst
+
+
 def _components(f, M, c):
     """(digest, mine) for the c-free part and the coefficients of c_1 and c_2."""
     z = np.zeros(2)
@@ -635,8 +784,13 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     res = run(args.points, args.seed)
     bad = {name for (sec, name), r in res.items() if any(v >= REL_TOL for v in r.values())}
-    print(f"\n{len(res) - len(bad)} agree, {len(bad)} disagree")
-    return 0
+    print(f"\n{len(res) - len(bad)} closed-form claims agree, {len(bad)} disagree")
+    print("\nrecomputing the §9 regression table (columns T1/T2 ... eta*) ...")
+    worst = check_table9(build_mine())
+    table_ok = max(worst.values()) < 2e-6
+    print("§9 table columns T1/T2, c1, c2, zeta*, nu_D*, D*, D_p*, D'*, eta*: "
+          + ("reproduced to the printed 6 decimals" if table_ok else "NOT reproduced"))
+    return 0 if (not bad and table_ok) else 1
 
 
 if __name__ == "__main__":
