@@ -217,50 +217,93 @@ def _solve_log_gamma(s0, step, x1, prm, cum):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _stability_margin(k, ent):
-    """min of the Routh-Hurwitz quantities (> 0 iff every longitudinal mode decays)."""
+def _hurwitz(k, ent):
     a3, a2, a1, a0 = characteristic_coefficients(k, *ent)
-    h1, h2, h3, h4 = hurwitz_margins(a3, a2, a1, a0)
-    return min(min(h1, h2), min(h3, h4))
+    return hurwitz_margins(a3, a2, a1, a0)
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _stable(k, ent):
+    """True iff every longitudinal mode decays at wave number k (Routh-Hurwitz)."""
+    h1, h2, h3, h4 = _hurwitz(k, ent)
+    return h1 > 0.0 and h2 > 0.0 and h3 > 0.0 and h4 > 0.0
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _hurwitz_component(k, ent, j):
+    h = _hurwitz(k, ent)
+    return h[j]
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
 def _longitudinal_critical_k(ent, k_scale):
-    """Largest k with a growing longitudinal mode; (k, ok). ok = False: unstable at large k."""
-    k_hi = 4.0 * max(k_scale, 0.05)
-    for _ in range(8):  # stable well above the scale (otherwise: breakdown at large k)
-        if _stability_margin(k_hi, ent) > 0.0 and _stability_margin(2.0 * k_hi, ent) > 0.0 \
-                and _stability_margin(8.0 * k_hi, ent) > 0.0:
+    """Largest k with a growing longitudinal mode; (k, ok). ok = False: unstable at large k.
+
+    After checking stability far above the shear threshold, scan down (x0.7 per step) to the
+    first unstable wave number; the Routh-Hurwitz quantity that is negative there is followed
+    to its zero by the Illinois method (bracketing), and the result is confirmed with the
+    full stability test, falling back to bisection on it.
+    """
+    k_top = 2.0 * max(k_scale, 0.05)
+    for _ in range(6):  # stable well above the scale (otherwise: breakdown at large k)
+        if _stable(k_top, ent) and _stable(4.0 * k_top, ent) and _stable(16.0 * k_top, ent):
             break
-        k_hi *= 8.0
+        k_top *= 16.0
     else:
         return math.nan, False
-    k_lo = k_hi
+    k_hi = k_top
+    k_lo = k_top
     found = False
-    for _ in range(120):  # scan down to the last unstable wave number
-        k_lo *= 0.8
-        if _stability_margin(k_lo, ent) <= 0.0:
+    for _ in range(200):  # scan down to the last unstable wave number
+        k_lo *= 0.7
+        if not _stable(k_lo, ent):
             found = True
             break
         k_hi = k_lo
-        if k_lo < 1e-8:
+        if k_lo < 1e-10:
             break
     if not found:
         return 0.0, True
-    f_lo = _stability_margin(k_lo, ent)
-    f_hi = _stability_margin(k_hi, ent)
-    for _ in range(100):  # regula falsi / bisection (Illinois) on the continuous margin
-        k_mid = 0.5 * (k_lo + k_hi)
-        if abs(k_hi - k_lo) < 1e-13 * k_hi:
+    h = _hurwitz(k_lo, ent)
+    j = 3
+    for i in (3, 2, 1, 0):  # a0 (real mode crossing), H3 (complex pair), H2, a3
+        if h[i] <= 0.0:
+            j = i
             break
-        f_mid = _stability_margin(k_mid, ent)
-        if f_mid > 0.0:
-            k_hi = k_mid
-            f_hi = f_mid
+    a, b = k_lo, k_hi
+    fa = h[j]
+    fb = _hurwitz_component(b, ent, j)
+    side = 0
+    for _ in range(100):
+        if b - a <= 1e-12 * b or fb <= 0.0:
+            break
+        c = (a * fb - b * fa) / (fb - fa)
+        if not (a < c < b):
+            c = 0.5 * (a + b)
+        fc = _hurwitz_component(c, ent, j)
+        if fc > 0.0:
+            b = c
+            fb = fc
+            if side == 1:
+                fa *= 0.5
+            side = 1
         else:
-            k_lo = k_mid
-            f_lo = f_mid
-    return 0.5 * (k_lo + k_hi), True
+            a = c
+            fa = fc
+            if side == -1:
+                fb *= 0.5
+            side = -1
+    if _stable(b, ent) and not _stable(a, ent):
+        return b, True
+    for _ in range(200):  # fallback: bisection on the stability test itself
+        if k_hi - k_lo <= 1e-12 * k_hi:
+            break
+        mid = 0.5 * (k_lo + k_hi)
+        if _stable(mid, ent):
+            k_hi = mid
+        else:
+            k_lo = mid
+    return k_hi, True
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
