@@ -68,7 +68,7 @@ def swap_ij(expr):
 # ---------------------------------------------------------------------------------------
 def test_engine_elementary_moments():
     b = E.a1 * E.a2 / (E.a1 + E.a2)
-    # <1> = K_d b^{-1/2};  <(σ̂·g)²> = <|σ̂·g|³>/... = K_d b^{-3/2}
+    # <1> = K_d b^{-1/2};  <(σ̂·g)²> (with the weight: ∫Θ(σ̂·g)(σ̂·g)³) = K_d b^{-3/2}
     assert is_zero(E.average(sp.Integer(1)) - Kd / sp.sqrt(b))
     assert is_zero(E.average(E.SG ** 2) - Kd / b ** sp.Rational(3, 2))
     # numeric dimension agrees with symbolic d

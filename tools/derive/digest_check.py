@@ -21,9 +21,12 @@ integrals of integrals.py using the digest's own definitions (its sections 1, 3,
 Each claim is compared component by component: the c-independent part and the
 coefficients of c_1 and c_2 (all quantities are linear in the cumulants).
 
+Also recomputed (class :class:`HCS`): the columns T1/T2, c1, c2, ζ*, ν_D*, D*, D_p*, D'*, η*
+of the digest's §9 regression table, from these integrals with the digest's scheme.
+
 Usage:  python tools/derive/digest_check.py [--points N] [--seed S]
-Exit status 0 iff the observed agree/disagree pattern is the documented one
-(see DIGEST_CHECK.md; the corrected forms ``fix_*`` must all agree).
+Exit status 0 iff every closed-form claim agrees (relative deviation < 1e-9 in every
+component) and the table columns are reproduced to the printed 6 decimals (see DIGEST_CHECK.md).
 """
 from __future__ import annotations
 
@@ -772,7 +775,6 @@ def run(points: int = 4, seed: int = 2024, dims=(2, 3, 4), verbose: bool = True)
     return results
 
 
-EXPECTED_DISAGREE = ()
 
 
 def main(argv=None) -> int:

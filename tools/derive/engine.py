@@ -155,13 +155,6 @@ def rf(x, n: int) -> sp.Expr:
     return out
 
 
-def _gamma_shift(x, n: int) -> sp.Expr:
-    """Γ(x + n)/Γ(x) for integer n (either sign), as a rational function of x."""
-    if n >= 0:
-        return rf(x, n)
-    return 1 / rf(x + n, -n)
-
-
 def traceless_contract(a: Vec, b: Vec, dim=d) -> sp.Expr:
     """R(a):R(b) with R(a) = a a − a² I/d, i.e. (a·b)² − a² b²/d."""
     return sp.expand((a @ b) ** 2 - (a @ a) * (b @ b) / dim)
