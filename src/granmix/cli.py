@@ -7,9 +7,12 @@ traceback.  The presentation layer only formats what :func:`granmix.evaluate` co
 from __future__ import annotations
 
 import csv
+import functools
+import inspect
 import json
 import math
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
@@ -75,25 +78,69 @@ def _fmt(v: float) -> str:
     return f"{v:.10g}"
 
 
-@app.command()
-def coefficients(
-    mass_ratio: str = typer.Option(..., "--mass-ratio", metavar="FLOAT", help="m1/m2 > 0"),
-    size_ratio: str = typer.Option(..., "--size-ratio", metavar="FLOAT", help="sigma1/sigma2 > 0"),
-    x1: str = typer.Option(..., "--x1", metavar="FLOAT", help="mole fraction of species 1, in (0, 1)"),
-    alpha: Optional[str] = typer.Option(None, "--alpha", metavar="FLOAT", help="common restitution coefficient, in (0, 1]"),
-    alpha11: Optional[str] = typer.Option(None, "--alpha11", metavar="FLOAT", help="restitution 1-1, in (0, 1]"),
-    alpha22: Optional[str] = typer.Option(None, "--alpha22", metavar="FLOAT", help="restitution 2-2, in (0, 1]"),
-    alpha12: Optional[str] = typer.Option(None, "--alpha12", metavar="FLOAT", help="restitution 1-2, in (0, 1]"),
-    m2: str = typer.Option("1", "--m2", metavar="FLOAT", help="mass of species 2 (unit of mass)"),
-    sigma2: str = typer.Option("1", "--sigma2", metavar="FLOAT", help="diameter of species 2 (unit of length)"),
-    n: str = typer.Option("1", "--n", metavar="FLOAT", help="total number density"),
-    T: str = typer.Option("1", "--T", metavar="FLOAT", help="temperature, k_B = 1"),
-    dimension: int = typer.Option(3, "--dimension", "-d", help="3 (spheres) or 2 (disks)"),
-    cumulants: bool = typer.Option(True, "--cumulants/--no-cumulants", help="include the HCS cumulants c_i"),
-    equipartition: bool = typer.Option(False, "--equipartition", help="force T1 = T2 (gamma = 1)"),
-    as_json: bool = typer.Option(False, "--json", help="print JSON instead of a table"),
-):
-    """All outputs for one state point (HCS, transport coefficients, Onsager P, Q, R)."""
+# ---- the state options shared by every single-state command ------------------------------
+
+_STATE_OPTIONS = (
+    # name, default, flag, help
+    ("mass_ratio", ..., "--mass-ratio", "m1/m2 > 0"),
+    ("size_ratio", ..., "--size-ratio", "sigma1/sigma2 > 0"),
+    ("x1", ..., "--x1", "mole fraction of species 1, in (0, 1)"),
+    ("alpha", None, "--alpha", "common restitution coefficient, in (0, 1]"),
+    ("alpha11", None, "--alpha11", "restitution 1-1, in (0, 1]"),
+    ("alpha22", None, "--alpha22", "restitution 2-2, in (0, 1]"),
+    ("alpha12", None, "--alpha12", "restitution 1-2, in (0, 1]"),
+    ("m2", "1", "--m2", "mass of species 2 (unit of mass)"),
+    ("sigma2", "1", "--sigma2", "diameter of species 2 (unit of length)"),
+    ("n", "1", "--n", "total number density"),
+    ("T", "1", "--T", "temperature, k_B = 1"),
+)
+
+
+def _state_parameters():
+    P = inspect.Parameter
+    params = []
+    for name, default, flag, help_ in _STATE_OPTIONS:
+        annotation = Optional[str] if default is None else str
+        params.append(P(name, P.KEYWORD_ONLY, annotation=annotation,
+                        default=typer.Option(default, flag, metavar="FLOAT", help=help_)))
+    params += [
+        P("dimension", P.KEYWORD_ONLY, annotation=int,
+          default=typer.Option(3, "--dimension", "-d", help="3 (spheres) or 2 (disks)")),
+        P("cumulants", P.KEYWORD_ONLY, annotation=bool,
+          default=typer.Option(True, "--cumulants/--no-cumulants", help="include the HCS cumulants c_i")),
+        P("equipartition", P.KEYWORD_ONLY, annotation=bool,
+          default=typer.Option(False, "--equipartition", help="force T1 = T2 (gamma = 1)")),
+    ]
+    return params
+
+
+@dataclass
+class State:
+    """A validated state point and approximation, as given on the command line."""
+
+    inputs: dict
+    dimension: int
+    cumulants: bool
+    equipartition: bool
+
+    def evaluate(self):
+        return evaluate(**self.inputs, dimension=self.dimension, cumulants=self.cumulants,
+                        equipartition=self.equipartition)
+
+    def approximation(self) -> dict:
+        return {"dimension": self.dimension, "cumulants": self.cumulants, "equipartition": self.equipartition}
+
+    def title(self) -> str:
+        i = self.inputs
+        return (f"granmix {__version__}: mu={i['mass_ratio']:g} omega={i['size_ratio']:g} x1={i['x1']:g} "
+                f"alpha11={i['alpha11']:g} alpha22={i['alpha22']:g} alpha12={i['alpha12']:g}  "
+                f"(d={self.dimension}, {'with' if self.cumulants else 'without'} cumulants"
+                f"{', equipartition' if self.equipartition else ''})")
+
+
+def state_inputs(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, m2, sigma2, n, T, dimension,
+                 cumulants, equipartition) -> State:
+    """Validate the state options (one-line errors naming the parameter and its range)."""
     a11, a22, a12 = _restitution(alpha, alpha11, alpha22, alpha12)
     if alpha is not None:
         _check("alpha", alpha)
@@ -103,13 +150,38 @@ def coefficients(
         inputs[k] = _check(k, v)
     if dimension not in (2, 3):
         _fail(f"invalid --dimension={dimension}: must be 2 (disks) or 3 (spheres)")
-    r = evaluate(**inputs, dimension=dimension, cumulants=cumulants, equipartition=equipartition)
+    return State(inputs, dimension, bool(cumulants), bool(equipartition))
+
+
+def with_state_options(fn):
+    """Give a command the state options; it receives them validated as ``state: State``."""
+    names = [p.name for p in _state_parameters()]
+    own = [p.replace(kind=inspect.Parameter.KEYWORD_ONLY)
+           for p in inspect.signature(fn).parameters.values() if p.name != "state"]
+
+    @functools.wraps(fn)
+    def command(**kwargs):
+        state = state_inputs(**{k: kwargs.pop(k) for k in names})
+        return fn(state=state, **kwargs)
+
+    command.__signature__ = inspect.Signature(_state_parameters() + own)
+    return command
+
+
+@app.command()
+@with_state_options
+def coefficients(
+    state: State,
+    as_json: bool = typer.Option(False, "--json", help="print JSON instead of a table"),
+):
+    """All outputs for one state point (HCS, transport coefficients, Onsager P, Q, R, stability)."""
+    r = state.evaluate()
     status_text = str(r["status_text"].values)
     values = {name: float(r[name]) for name in OUTPUT_NAMES if name != "status"}
     if as_json:
         payload = {
-            "inputs": inputs,
-            "approximation": {"dimension": dimension, "cumulants": cumulants, "equipartition": equipartition},
+            "inputs": state.inputs,
+            "approximation": state.approximation(),
             "status": status_text,
             "status_code": int(r["status"]),
             "outputs": {k: (v if math.isfinite(v) else None) for k, v in values.items()},
@@ -119,19 +191,13 @@ def coefficients(
     from rich.console import Console
     from rich.table import Table
 
-    title = (f"granmix {__version__}: mu={inputs['mass_ratio']:g} omega={inputs['size_ratio']:g} "
-             f"x1={inputs['x1']:g} alpha11={inputs['alpha11']:g} alpha22={inputs['alpha22']:g} "
-             f"alpha12={inputs['alpha12']:g}  (d={dimension}, "
-             f"{'with' if cumulants else 'without'} cumulants{', equipartition' if equipartition else ''})")
-    table = Table(title=title, title_justify="left")
+    table = Table(title=state.title(), title_justify="left")
     table.add_column("output")
     table.add_column("value", justify="right")
     table.add_column("meaning")
     table.add_column("units")
     table.add_row("status", status_text, "per-point status ('ok' or flags)", "")
     for k, v in values.items():
-        if k == "status_text":
-            continue
         long_name, units, _ = OUTPUT_META[k]
         table.add_row(k, _fmt(v), long_name, units)
     Console(width=140).print(table)

@@ -38,21 +38,6 @@ ONSAGER_MEANINGS = {
 }
 
 
-def _state_inputs(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, m2, sigma2, n, T, dimension):
-    from .cli import _check, _fail, _restitution
-
-    a11, a22, a12 = _restitution(alpha, alpha11, alpha22, alpha12)
-    if alpha is not None:
-        _check("alpha", alpha)
-    inputs = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, alpha11=a11, alpha22=a22, alpha12=a12,
-                  m2=m2, sigma2=sigma2, n=n, T=T)
-    for k, v in inputs.items():
-        inputs[k] = _check(k, v)
-    if dimension not in (2, 3):
-        _fail(f"invalid --dimension={dimension}: must be 2 (disks) or 3 (spheres)")
-    return inputs
-
-
 def _num(v):
     v = float(v)
     return v if math.isfinite(v) else None
@@ -67,16 +52,6 @@ def _fmt(v) -> str:
     return f"{v:.6g}"
 
 
-def _title(inputs, dimension, cumulants, equipartition):
-    from . import __version__
-
-    return (f"granmix {__version__}: mu={inputs['mass_ratio']:g} omega={inputs['size_ratio']:g} "
-            f"x1={inputs['x1']:g} alpha11={inputs['alpha11']:g} alpha22={inputs['alpha22']:g} "
-            f"alpha12={inputs['alpha12']:g}  (d={dimension}, "
-            f"{'with' if cumulants else 'without'} cumulants{', equipartition' if equipartition else ''})")
-
-
-# typer option factories (the same state options as ``granmix coefficients``)
 def _opt(default, flag, help_, metavar="FLOAT"):
     return typer.Option(default, flag, metavar=metavar, help=help_)
 
@@ -106,20 +81,7 @@ def figures_command(
 
 
 def modes_command(
-    mass_ratio: str = _opt(..., "--mass-ratio", "m1/m2 > 0"),
-    size_ratio: str = _opt(..., "--size-ratio", "sigma1/sigma2 > 0"),
-    x1: str = _opt(..., "--x1", "mole fraction of species 1, in (0, 1)"),
-    alpha: Optional[str] = _opt(None, "--alpha", "common restitution coefficient, in (0, 1]"),
-    alpha11: Optional[str] = _opt(None, "--alpha11", "restitution 1-1, in (0, 1]"),
-    alpha22: Optional[str] = _opt(None, "--alpha22", "restitution 2-2, in (0, 1]"),
-    alpha12: Optional[str] = _opt(None, "--alpha12", "restitution 1-2, in (0, 1]"),
-    m2: str = _opt("1", "--m2", "mass of species 2 (unit of mass)"),
-    sigma2: str = _opt("1", "--sigma2", "diameter of species 2 (unit of length)"),
-    n: str = _opt("1", "--n", "total number density"),
-    T: str = _opt("1", "--T", "temperature, k_B = 1"),
-    dimension: int = typer.Option(3, "--dimension", "-d", help="3 (spheres) or 2 (disks)"),
-    cumulants: bool = typer.Option(True, "--cumulants/--no-cumulants", help="include the HCS cumulants c_i"),
-    equipartition: bool = typer.Option(False, "--equipartition", help="force T1 = T2 (gamma = 1)"),
+    state,
     kmax: str = _opt("1.5", "--kmax", "largest reduced wave number k l_H (> 0)"),
     nk: int = typer.Option(31, "--nk", help="number of wave numbers from 0 to kmax (>= 2)"),
     plot: Optional[Path] = typer.Option(None, "--plot", help="save the dispersion relation (png, pdf, svg, ...)"),
@@ -127,11 +89,9 @@ def modes_command(
 ):
     """Hydrodynamic modes s(k) of the HCS (GMD06 Sec. V), critical wave numbers, stable box."""
     from . import stability
-    from .api import evaluate
     from .cli import _fail
 
-    inputs = _state_inputs(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, m2, sigma2, n, T,
-                           dimension)
+    inputs, dimension = state.inputs, state.dimension
     try:
         kmax_v = float(kmax)
     except ValueError:
@@ -146,7 +106,7 @@ def modes_command(
         suffix = plot.suffix.lstrip(".").lower()
         if suffix not in figures.supported_formats():
             _fail(f"invalid --plot {plot}: the file suffix must be one of {', '.join(figures.supported_formats())}")
-    r = evaluate(**inputs, dimension=dimension, cumulants=cumulants, equipartition=equipartition)
+    r = state.evaluate()
     status_text = str(r["status_text"].values)
     if not math.isfinite(float(r["zeta_star"])):
         _fail(f"no homogeneous cooling state for these inputs (status {status_text})")
@@ -175,7 +135,7 @@ def modes_command(
     if as_json:
         payload = {
             "inputs": inputs,
-            "approximation": {"dimension": dimension, "cumulants": cumulants, "equipartition": equipartition},
+            "approximation": state.approximation(),
             "status": status_text,
             "status_code": int(r["status"]),
             "zeta_star": _num(r["zeta_star"]),
@@ -202,7 +162,7 @@ def modes_command(
     from rich.table import Table
 
     console = Console(width=160, markup=False, highlight=False)
-    table = Table(title=_title(inputs, dimension, cumulants, equipartition)
+    table = Table(title=state.title()
                   + f"\nstatus: {status_text}; zeta*={_fmt(r['zeta_star'])}, eta*={_fmt(r['eta_star'])}",
                   title_justify="left")
     table.add_column("k l_H", justify="right")
@@ -228,29 +188,13 @@ def modes_command(
 
 
 def onsager_command(
-    mass_ratio: str = _opt(..., "--mass-ratio", "m1/m2 > 0"),
-    size_ratio: str = _opt(..., "--size-ratio", "sigma1/sigma2 > 0"),
-    x1: str = _opt(..., "--x1", "mole fraction of species 1, in (0, 1)"),
-    alpha: Optional[str] = _opt(None, "--alpha", "common restitution coefficient, in (0, 1]"),
-    alpha11: Optional[str] = _opt(None, "--alpha11", "restitution 1-1, in (0, 1]"),
-    alpha22: Optional[str] = _opt(None, "--alpha22", "restitution 2-2, in (0, 1]"),
-    alpha12: Optional[str] = _opt(None, "--alpha12", "restitution 1-2, in (0, 1]"),
-    m2: str = _opt("1", "--m2", "mass of species 2 (unit of mass)"),
-    sigma2: str = _opt("1", "--sigma2", "diameter of species 2 (unit of length)"),
-    n: str = _opt("1", "--n", "total number density"),
-    T: str = _opt("1", "--T", "temperature, k_B = 1"),
-    dimension: int = typer.Option(3, "--dimension", "-d", help="3 (spheres) or 2 (disks)"),
-    cumulants: bool = typer.Option(True, "--cumulants/--no-cumulants", help="include the HCS cumulants c_i"),
-    equipartition: bool = typer.Option(False, "--equipartition", help="force T1 = T2 (gamma = 1)"),
+    state,
     as_json: bool = typer.Option(False, "--json", help="print JSON instead of a table"),
 ):
     """Onsager phenomenological coefficients (4.6)-(4.9) and the violations P, Q, R (GMD06 Sec. IV)."""
     from . import onsager
-    from .api import evaluate
 
-    inputs = _state_inputs(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, m2, sigma2, n, T,
-                           dimension)
-    r = evaluate(**inputs, dimension=dimension, cumulants=cumulants, equipartition=equipartition)
+    r = state.evaluate()
     status_text = str(r["status_text"].values)
     c = onsager.phenomenological_coefficients(r)
     values = {k: float(c[k]) for k in ("L11", "L12", "L21", "L22", "L1q", "Lq1", "Lq2", "Lqq", "C_p", "C_p_prime")}
@@ -262,8 +206,8 @@ def onsager_command(
         values[k] = float(r[k])
     if as_json:
         payload = {
-            "inputs": inputs,
-            "approximation": {"dimension": dimension, "cumulants": cumulants, "equipartition": equipartition},
+            "inputs": state.inputs,
+            "approximation": state.approximation(),
             "status": status_text,
             "status_code": int(r["status"]),
             "outputs": {k: _num(v) for k, v in values.items()},
@@ -274,7 +218,7 @@ def onsager_command(
     from rich.console import Console
     from rich.table import Table
 
-    table = Table(title=_title(inputs, dimension, cumulants, equipartition) + f"\nstatus: {status_text}",
+    table = Table(title=state.title() + f"\nstatus: {status_text}",
                   title_justify="left")
     table.add_column("quantity")
     table.add_column("value", justify="right")
@@ -291,5 +235,7 @@ def onsager_command(
 def register(app: typer.Typer) -> None:
     """Add the ``figures``, ``modes`` and ``onsager`` commands to ``app``."""
     app.command("figures")(figures_command)
-    app.command("modes")(modes_command)
-    app.command("onsager")(onsager_command)
+    from .cli import with_state_options
+
+    app.command("modes")(with_state_options(modes_command))
+    app.command("onsager")(with_state_options(onsager_command))
