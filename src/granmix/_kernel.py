@@ -486,12 +486,19 @@ def _point(inp, d, cum, equip, out):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def evaluate_batch(inputs, valid, d, cum, equip, out, status):
-    """Evaluate every row of ``inputs`` (shape (N, 10)) whose ``valid`` flag is set."""
-    for i in range(inputs.shape[0]):
+def evaluate_batch(columns, valid, d, cum, equip, out, status):
+    """Evaluate every point whose ``valid`` flag is set.
+
+    ``columns`` is a tuple of the 10 input arrays (1-D, length N, in the order of
+    :data:`INPUTS`); ``out`` has shape (N, len(OUTPUTS)).
+    """
+    inp = np.empty(10)
+    for i in range(valid.shape[0]):
         if not valid[i]:
             for k in range(_N_OUT):
                 out[i, k] = math.nan
             status[i] = st.INVALID_INPUT
             continue
-        status[i] = _point(inputs[i], d, cum, equip, out[i])
+        for k in range(10):
+            inp[k] = columns[k][i]
+        status[i] = _point(inp, d, cum, equip, out[i])

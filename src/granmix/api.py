@@ -217,12 +217,12 @@ def evaluate(
             validate_scalar(name, raw[name])  # raises with the message
         valid &= ~bad
 
-    flat_in = np.ascontiguousarray(np.stack([a.reshape(-1) for a in arrays], axis=1), dtype=float)
-    npts = flat_in.shape[0]
+    columns = tuple(np.ascontiguousarray(a, dtype=float).reshape(-1) for a in arrays)
+    npts = columns[0].shape[0]
     out = np.empty((npts, len(_kernel.OUTPUTS)), dtype=float)
     code = np.empty(npts, dtype=np.int64)
-    _kernel.evaluate_batch(flat_in, valid.reshape(-1), float(approx.dimension), approx.cumulants,
-                           approx.equipartition, out, code)
+    _kernel.evaluate_batch(columns, np.ascontiguousarray(valid).reshape(-1), float(approx.dimension),
+                           approx.cumulants, approx.equipartition, out, code)
 
     data_vars = {}
     code_arr = code.reshape(shape)
