@@ -130,6 +130,11 @@ class State:
     def approximation(self) -> dict:
         return {"dimension": self.dimension, "cumulants": self.cumulants, "equipartition": self.equipartition}
 
+    def payload(self, result, **fields) -> dict:
+        """JSON header of a command's output: inputs, approximation, status; then ``fields``."""
+        return {"inputs": self.inputs, "approximation": self.approximation(),
+                "status": str(result["status_text"].values), "status_code": int(result["status"]), **fields}
+
     def title(self) -> str:
         i = self.inputs
         return (f"granmix {__version__}: mu={i['mass_ratio']:g} omega={i['size_ratio']:g} x1={i['x1']:g} "
@@ -179,13 +184,7 @@ def coefficients(
     status_text = str(r["status_text"].values)
     values = {name: float(r[name]) for name in OUTPUT_NAMES if name != "status"}
     if as_json:
-        payload = {
-            "inputs": state.inputs,
-            "approximation": state.approximation(),
-            "status": status_text,
-            "status_code": int(r["status"]),
-            "outputs": {k: (v if math.isfinite(v) else None) for k, v in values.items()},
-        }
+        payload = state.payload(r, outputs={k: (v if math.isfinite(v) else None) for k, v in values.items()})
         typer.echo(json.dumps(payload, indent=2))
         return
     from rich.console import Console

@@ -133,11 +133,7 @@ def modes_command(
         except OSError as exc:
             _fail(f"cannot write {plot}: {exc.strerror or exc}")
     if as_json:
-        payload = {
-            "inputs": inputs,
-            "approximation": state.approximation(),
-            "status": status_text,
-            "status_code": int(r["status"]),
+        payload = state.payload(r, **{
             "zeta_star": _num(r["zeta_star"]),
             "eta_star": _num(r["eta_star"]),
             "k": [float(v) for v in k],
@@ -153,7 +149,7 @@ def modes_command(
             "mean_free_path_lH_over_sigma2": _num(l_h / inputs["sigma2"]),
             "notes": "k in units of 1/l_H, l_H = 1/(sqrt(pi) n sigma12^(d-1)); s in units of nu_H = v0/l_H; "
                      "null = not finite (inf for an elastic system: no instability)",
-        }
+        })
         typer.echo(json.dumps(payload, indent=2))
         if plot is not None:
             typer.echo(f"wrote {plot}", err=True)
@@ -205,14 +201,7 @@ def onsager_command(
     for k in ("P_full", "R_full"):
         values[k] = float(r[k])
     if as_json:
-        payload = {
-            "inputs": state.inputs,
-            "approximation": state.approximation(),
-            "status": status_text,
-            "status_code": int(r["status"]),
-            "outputs": {k: _num(v) for k, v in values.items()},
-            "meanings": ONSAGER_MEANINGS,
-        }
+        payload = state.payload(r, outputs={k: _num(v) for k, v in values.items()}, meanings=ONSAGER_MEANINGS)
         typer.echo(json.dumps(payload, indent=2))
         return
     from rich.console import Console
