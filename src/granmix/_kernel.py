@@ -317,8 +317,10 @@ def _point(inp, d, cum, equip, out):
     mu12, mu21 = mass_fractions(mu)
     s11, s22 = size_factors(om, d)
     prm = (mu, s11, s22, mu12, mu21, a11, a22, a12, d)
+    # elastic collisions: the HCS is equilibrium (gamma = 1, zeta* = 0, c_i = 0) exactly
+    elastic = a11 == 1.0 and a22 == 1.0 and a12 == 1.0
     # ---- temperature ratio ---------------------------------------------------------------
-    if equip or (a11 == 1.0 and a22 == 1.0 and a12 == 1.0):
+    if equip or elastic:
         gamma = 1.0
     else:
         s, ok = _solve_log_gamma(0.0, 0.25, x1, prm, False)
@@ -354,8 +356,7 @@ def _point(inp, d, cum, equip, out):
         dg2 = (bx[3].imag + dgamma * bg[3].imag) / _H
         dc1 = (bx[4].imag + dgamma * bg[4].imag) / _H
         dc2 = (bx[5].imag + dgamma * bg[5].imag) / _H
-    if a11 == 1.0 and a22 == 1.0 and a12 == 1.0:
-        # elastic: the HCS is equilibrium, exactly (suppress O(1e-17) round-off in zeta*)
+    if elastic:  # remove the O(1e-17) round-off of the cooling rate and its derivative
         zeta = 0.0
         dzeta = 0.0
     dx1g1 = g1 + x1 * dg1
