@@ -14,5 +14,5 @@ The main entry point is :func:`granmix.evaluate`; the physics is organised as
 from . import status
 from .api import INPUT_NAMES, OUTPUT_NAMES, Approximation, evaluate
 
-__all__ = ["evaluate", "Approximation", "INPUT_NAMES", "OUTPUT_NAMES", "__version__"]
+__all__ = ["evaluate", "Approximation", "INPUT_NAMES", "OUTPUT_NAMES", "status", "__version__"]
 __version__ = "0.1.0"

@@ -88,7 +88,7 @@ class Approximation:
     equipartition: bool = False
 
     def __post_init__(self):
-        dimension_check(self.dimension)
+        object.__setattr__(self, "dimension", dimension_check(self.dimension))
 
     def attrs(self) -> dict:
         return {
@@ -100,7 +100,7 @@ class Approximation:
         }
 
 
-def _as_float_array(name, value):
+def _as_float_array(value):
     if isinstance(value, xr.DataArray):
         return value
     try:
@@ -183,8 +183,7 @@ def evaluate(
     >>> [str(s) for s in r["status_text"].values]
     ['ok', 'ok']
     """
-    approx = Approximation(int(dimension) if isinstance(dimension, (int, np.integer)) else dimension,
-                           bool(cumulants), bool(equipartition))
+    approx = Approximation(dimension, bool(cumulants), bool(equipartition))
     if alpha is not None:
         if any(a is not None for a in (alpha11, alpha22, alpha12)):
             raise ValueError("give either alpha or alpha11/alpha22/alpha12, not both")
@@ -194,7 +193,7 @@ def evaluate(
         raise ValueError(f"missing restitution coefficient(s): {', '.join(missing)} (or give alpha)")
     raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, alpha11=alpha11, alpha22=alpha22,
                alpha12=alpha12, m2=m2, sigma2=sigma2, n=n, T=T)
-    values = {k: _as_float_array(k, v) for k, v in raw.items()}
+    values = {k: _as_float_array(v) for k, v in raw.items()}
 
     use_xr = any(isinstance(v, xr.DataArray) for v in values.values())
     if use_xr:

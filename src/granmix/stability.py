@@ -303,12 +303,13 @@ def transverse_critical_wavenumber(zeta, eta_star):
     return np.sqrt(zeta / (2.0 * eta_star))
 
 
-def _entries_from(result, d):
-    return longitudinal_matrix_entries(
-        np.asarray(result["input_x1"]), np.asarray(result["input_mass_ratio"]), np.asarray(result["zeta_star"]),
-        np.asarray(result["dzeta_dx1"]), np.asarray(result["D_star"]), np.asarray(result["Dprime_star"]),
-        np.asarray(result["Dp_star"]), np.asarray(result["Dpp_star"]), np.asarray(result["L_star"]),
-        np.asarray(result["lambda_star"]), np.asarray(result["eta_star"]), d)
+_HYDRO_FIELDS = ("input_x1", "input_mass_ratio", "zeta_star", "dzeta_dx1", "D_star", "Dprime_star", "Dp_star",
+                 "Dpp_star", "L_star", "lambda_star", "eta_star")
+
+
+def _hydro_args(result):
+    """The arguments of :func:`hydrodynamic_matrices` taken from an :func:`granmix.evaluate` result."""
+    return [np.asarray(result[k]) for k in _HYDRO_FIELDS]
 
 
 def _track(values, vectors):
@@ -365,11 +366,7 @@ def longitudinal_modes(result, k, d=None):
     """
     d = int(result.attrs.get("dimension", 3)) if d is None else d
     k = np.asarray(k, dtype=float)
-    M0, M1, M2 = hydrodynamic_matrices(
-        np.asarray(result["input_x1"]), np.asarray(result["input_mass_ratio"]), np.asarray(result["zeta_star"]),
-        np.asarray(result["dzeta_dx1"]), np.asarray(result["D_star"]), np.asarray(result["Dprime_star"]),
-        np.asarray(result["Dp_star"]), np.asarray(result["Dpp_star"]), np.asarray(result["L_star"]),
-        np.asarray(result["lambda_star"]), np.asarray(result["eta_star"]), d)
+    M0, M1, M2 = hydrodynamic_matrices(*_hydro_args(result), d)
     kk = k.reshape((1,) * (M0.ndim - 2) + (-1, 1, 1))
     M = M0[..., None, :, :] + 1j * kk * M1[..., None, :, :] + kk**2 * M2[..., None, :, :]
     w, v = np.linalg.eig(M)

@@ -17,7 +17,7 @@ the symbolic ones at a random parameter point in d = 2 and 3).
 """
 from __future__ import annotations
 
-from math import gamma, pi, sqrt
+from math import gamma, pi
 from typing import Callable, Mapping, Sequence
 
 import numpy as np

@@ -487,34 +487,22 @@ def claims(mine):
             return dig, (mod - std) / tnorm(M, j) / M.nu0
         add("8", f"modified Sonine Delta_ij {lab}", D_ij)
 
-    def nuD_mod(M, c):
+    def nu_D(M, c, i, j, suffix=""):
+        # the mass-flux frequency from species i's equation (j = the partner)
         p = M.p
-        a = M.args(0, 1, "ij", c)
-        my = -(mine["mass_first_f"](*a) - p["n"][0] * p["T"][0] / (p["n"][1] * p["T"][1]) * mine["mass_second_f"](*a))
-        my /= M.d * p["n"][0] * p["T"][0] * M.nu0
-        dig = dg_nuD_mod(M.d, p["a12"], M.th[0], M.th[1], M.x[0], M.x[1], M.mu(0, 1), M.mu(1, 0), c[0], c[1])
+        a = M.args(i, j, "ij", c)
+        my = -(mine["mass_first" + suffix](*a)
+               - p["n"][i] * p["T"][i] / (p["n"][j] * p["T"][j]) * mine["mass_second" + suffix](*a))
+        my /= M.d * p["n"][i] * p["T"][i] * M.nu0
+        dg = dg_nuD_mod if suffix else dg_nuD
+        dig = dg(M.d, p["a12"], M.th[0], M.th[1], M.x[0], M.x[1], M.mu(0, 1), M.mu(1, 0), c[0], c[1])
         return dig, my
-    add("8", "modified Sonine nu_D*", nuD_mod)
 
+    add("8", "modified Sonine nu_D*", lambda M, c: nu_D(M, c, 0, 1, "_f"))
     # §4 (species-1 equation) ----------------------------------------------------------
-    def nuD(M, c):
-        p = M.p
-        a = M.args(0, 1, "ij", c)
-        my = -(mine["mass_first"](*a) - p["n"][0] * p["T"][0] / (p["n"][1] * p["T"][1]) * mine["mass_second"](*a))
-        my /= M.d * p["n"][0] * p["T"][0] * M.nu0
-        dig = dg_nuD(M.d, p["a12"], M.th[0], M.th[1], M.x[0], M.x[1], M.mu(0, 1), M.mu(1, 0), c[0], c[1])
-        return dig, my
-    add("4", "nu_D*", nuD)
-
-    def nuD_species2(M, c):
-        # the same frequency from the species-2 equation (momentum conservation)
-        p = M.p
-        a = M.args(1, 0, "ij", c)
-        my = -(mine["mass_first"](*a) - p["n"][1] * p["T"][1] / (p["n"][0] * p["T"][0]) * mine["mass_second"](*a))
-        my /= M.d * p["n"][1] * p["T"][1] * M.nu0
-        dig = dg_nuD(M.d, p["a12"], M.th[0], M.th[1], M.x[0], M.x[1], M.mu(0, 1), M.mu(1, 0), c[0], c[1])
-        return dig, my
-    add("4", "nu_D* (from the species-2 equation)", nuD_species2)
+    add("4", "nu_D*", lambda M, c: nu_D(M, c, 0, 1))
+    # the same frequency from the species-2 equation (momentum conservation)
+    add("4", "nu_D* (from the species-2 equation)", lambda M, c: nu_D(M, c, 1, 0))
     return out
 
 

@@ -274,6 +274,13 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
     n_tasks = len(mass_ratios) * len(alphas) * (3 if transport else 1)
     ctx, cb = _progress_bar(n_tasks, "validation campaign", enabled=show_progress)
     done = 0
+
+    def tick():
+        nonlocal done
+        done += 1
+        if cb:
+            cb(done, n_tasks)
+
     theory_ok = _theory(mass_ratio=1.0, size_ratio=1.0, x1=0.5, alpha11=0.9, alpha22=0.9,
                         alpha12=0.9, dimension=dimension, cumulants=True)
     theory_ok = theory_ok is not None and "error" not in theory_ok
@@ -298,9 +305,7 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                                  alpha22=a, alpha12=a, dimension=dimension, cumulants=cum)
                     row["theory_cumulants" if cum else "theory_maxwellian"] = _jsonable(th)
                 hcs_rows.append(row)
-                done += 1
-                if cb:
-                    cb(done, n_tasks)
+                tick()
         tr_rows = []
         if transport:
             for mr in mass_ratios:
@@ -312,9 +317,7 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                                                   segments=diffusion_segments,
                                                   executor=executor, max_workers=workers)
                     k += 1
-                    done += 1
-                    if cb:
-                        cb(done, n_tasks)
+                    tick()
                     dv = measure_shear_viscosity(mass_ratio=mr, size_ratio=size_ratio, x1=x1,
                                                  alpha=a, dimension=dimension,
                                                  particles=particles, runs=runs,
@@ -322,9 +325,7 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                                                  relaxations=viscosity_relaxations,
                                                  executor=executor, max_workers=workers)
                     k += 1
-                    done += 1
-                    if cb:
-                        cb(done, n_tasks)
+                    tick()
                     row = {"mass_ratio": mr, "alpha": a, "x1_eta": x1,
                            "D": float(dd.D), "D_err": float(dd.D_err),
                            "D_gk": float(dd.D_gk), "D_gk_err": float(dd.D_gk_err),

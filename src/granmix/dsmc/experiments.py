@@ -500,7 +500,6 @@ def measure_shear_viscosity(mass_ratio: float = 1.0, size_ratio: float = 1.0,
                          nrelax, eps, float(ds), bool(extrapolate)) for s in seeds],
                        executor, max_workers, progress)
     wall = time.perf_counter() - t0
-    d = p.dimension
     R = np.concatenate([r["R"] for r in res])
     amps = np.concatenate([r["amps"] for r in res])
     sgrid = np.concatenate([r["srel"] for r in res]).mean(axis=0)
