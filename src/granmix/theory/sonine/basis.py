@@ -120,7 +120,7 @@ def sonine_norm(k, rank, d):
 
 
 def _golub_welsch(a, b):
-    """Nodes and weights from monic recurrence coefficients (``b[0]`` = total mass).
+    r"""Nodes and weights from monic recurrence coefficients (``b[0]`` = total mass).
 
     Golub–Welsch eigenvalues, each node refined by Newton steps on the orthonormal
     polynomial of degree ``n``, and the weights from the Christoffel function

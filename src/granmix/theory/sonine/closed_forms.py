@@ -26,7 +26,7 @@ from importlib import resources
 import numba
 import numpy as np
 
-__all__ = ["N_CF", "M_CF", "K_S", "LAM_C", "TABLES", "eval_family", "dense_table",
+__all__ = ["N_CF", "M_CF", "K_S", "LAM_C", "LAM_MIN", "LAM_MAX", "TABLES", "eval_family", "dense_table",
            "eval_transport_dense", "eval_scalar_family"]
 
 
@@ -42,6 +42,11 @@ M_CF = int(_DATA["M_CF"])
 K_S = int(_DATA["K_S"])
 #: centre of the lambda expansion
 LAM_C = float(_DATA["LAM_C"])
+#: range of lambda in which the closed forms are used (outside it they lose digits to
+#: cancellation, up to 1e-11 of the Maxwellian block at N = 5; inside it they agree with
+#: the quadrature to < 1e-12 of it, tests/sonine/test_sonine_integrals.py)
+LAM_MIN = 0.5
+LAM_MAX = 4.0
 #: {(d, family): (index, coef)} with index[..., 0:3] = (offset, d_u, d_lambda)
 TABLES = {(d, f): (np.ascontiguousarray(_DATA[f"d{d}_{f}_index"]), np.ascontiguousarray(_DATA[f"d{d}_{f}_coef"]))
           for d in (2, 3) for f in ("VL", "VM", "TL", "TM", "SS")}

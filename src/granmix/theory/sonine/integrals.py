@@ -133,24 +133,35 @@ def pair_transport_families(d, N, M, q2, lam, VL, VM, TL, TM):
         :math:`\lambda = \mu_{ji}(1+\alpha_{ij})/q^2`.
     VL, VM, TL, TM : ndarray, shape (M+1, N, N)
         Outputs (see the module docstring); entries with ``m = 1`` are set to zero.
+
+    Notes
+    -----
+    The parallel integrals are sums over the ``n x n`` nodes of the product rule of
+    weighted products of one-dimensional Laguerre functions; they are formed as matrix
+    products (nodes x N)^T (nodes x N), so the work is done by BLAS.
     """
     n = 2 * N + M + 1
+    nn = n * n
     q = np.sqrt(q2)
     p = np.sqrt(1.0 - q2)
     beta = 0.5 * (d - 3.0)
     hh, t1, t2 = perp_tables(beta, max(N, M + 1))
     inv_d = 1.0 / d
-    # parallel arrays (gain - loss), see module docstring
-    U = np.zeros((M + 1, N, N))
-    W = np.zeros((M + 1, N, N))
-    A0 = np.zeros((M + 1, N, N))
-    A1 = np.zeros((M + 1, N, N))
-    A2 = np.zeros((M + 1, N, N))
-    Av = np.zeros((M + 1, N, N))
-    B0 = np.zeros((M + 1, N, N))
-    B1 = np.zeros((M + 1, N, N))
-    B2 = np.zeros((M + 1, N, N))
-    B3 = np.zeros((M + 1, N, N))
+    # per-node one-dimensional functions (rows: nodes)
+    XE = np.empty((nn, N))    # x E_i(x)
+    E_ = np.empty((nn, N))    # E_i(x)
+    X2F = np.empty((nn, N))   # x^2 F_i(x)
+    F_ = np.empty((nn, N))    # F_i(x)
+    DV = np.empty((nn, N))    # x' E_j(x') - x E_j(x)
+    EV = np.empty((nn, N))    # E_j(x') - E_j(x)
+    TV0 = np.empty((nn, N))   # x'^2 F_j(x') - x^2 F_j(x)
+    TV1 = np.empty((nn, N))   # (2 x x' - (x^2+x'^2)/d) F_j(x') - (2 - 2/d) x^2 F_j(x)
+    TV2 = np.empty((nn, N))   # F_j(x') - F_j(x)
+    ZE = np.empty((nn, N))    # z E_l(z)
+    Z2F = np.empty((nn, N))   # z^2 F_l(z)
+    FZ = np.empty((nn, N))    # F_l(z)
+    WPX = np.empty((M + 1, nn))  # w L_a^(-1/2)(x^2)
+    WPZ = np.empty((M + 1, nn))  # w L_m^(-1/2)(z^2)
     Ex = np.empty(N)
     Exp = np.empty(N)
     Ez = np.empty(N)
@@ -159,11 +170,7 @@ def pair_transport_families(d, N, M, q2, lam, VL, VM, TL, TM):
     Fz = np.empty(N)
     Px = np.empty(M + 1)
     Pz = np.empty(M + 1)
-    dv = np.empty(N)    # x' E_j(x') - x E_j(x)
-    ev = np.empty(N)    # E_j(x') - E_j(x)
-    tv0 = np.empty(N)   # x'^2 F_j(x') - x^2 F_j(x)
-    tv1 = np.empty(N)   # (2 x x' - (x^2+x'^2)/d) F_j(x') - (2 - 2/d) x^2 F_j(x)
-    tv2 = np.empty(N)   # F_j(x') - F_j(x)
+    r = 0
     for a in range(n):
         g = HALF_X[n, a]
         wg = HALF_W[n, a]
@@ -187,38 +194,68 @@ def pair_transport_families(d, N, M, q2, lam, VL, VM, TL, TM):
             c1 = 2.0 * x * xp - (x2 + xp2) * inv_d
             c1l = (2.0 - 2.0 * inv_d) * x2
             for j in range(N):
-                dv[j] = xp * Exp[j] - x * Ex[j]
-                ev[j] = Exp[j] - Ex[j]
-                tv0[j] = xp2 * Fxp[j] - x2 * Fx[j]
-                tv1[j] = c1 * Fxp[j] - c1l * Fx[j]
-                tv2[j] = Fxp[j] - Fx[j]
+                XE[r, j] = x * Ex[j]
+                E_[r, j] = Ex[j]
+                X2F[r, j] = x2 * Fx[j]
+                F_[r, j] = Fx[j]
+                DV[r, j] = xp * Exp[j] - x * Ex[j]
+                EV[r, j] = Exp[j] - Ex[j]
+                TV0[r, j] = xp2 * Fxp[j] - x2 * Fx[j]
+                TV1[r, j] = c1 * Fxp[j] - c1l * Fx[j]
+                TV2[r, j] = Fxp[j] - Fx[j]
+                ZE[r, j] = z * Ez[j]
+                Z2F[r, j] = z2 * Fz[j]
+                FZ[r, j] = Fz[j]
             for m in range(M + 1):
-                if m == 1:
-                    continue
-                wm = w * Pz[m]
-                for i in range(N):
-                    cu = wm * x * Ex[i]
-                    cw = wm * Ex[i]
-                    c0 = wm * x2 * Fx[i]
-                    cf = wm * Fx[i]
-                    for j in range(N):
-                        U[m, i, j] += cu * dv[j]
-                        W[m, i, j] += cw * ev[j]
-                        A0[m, i, j] += c0 * tv0[j]
-                        A1[m, i, j] += cf * tv1[j]
-                        A2[m, i, j] += cf * tv2[j]
-            for aa in range(M + 1):   # split index of the particle-1 reference polynomial
-                wa = w * Px[aa]
+                WPX[m, r] = w * Px[m]
+                WPZ[m, r] = w * Pz[m]
+            r += 1
+    U = np.zeros((M + 1, N, N))
+    W = np.zeros((M + 1, N, N))
+    A0 = np.zeros((M + 1, N, N))
+    A1 = np.zeros((M + 1, N, N))
+    A2 = np.zeros((M + 1, N, N))
+    Av = np.empty((M + 1, N, N))
+    B0 = np.empty((M + 1, N, N))
+    B1 = np.empty((M + 1, N, N))
+    B2 = np.empty((M + 1, N, N))
+    B3 = np.empty((M + 1, N, N))
+    S = np.empty((nn, N))
+    for m in range(M + 1):
+        wz = WPZ[m]
+        if m != 1:
+            for rr in range(nn):
                 for j in range(N):
-                    cv = wa * dv[j]
-                    c0 = wa * tv0[j]
-                    c2 = wa * tv2[j]
-                    for l in range(N):
-                        Av[aa, j, l] += cv * z * Ez[l]
-                        B0[aa, j, l] += c0 * z2 * Fz[l]
-                        B1[aa, j, l] += c0 * Fz[l]
-                        B2[aa, j, l] += c2 * z2 * Fz[l]
-                        B3[aa, j, l] += c2 * Fz[l]
+                    S[rr, j] = wz[rr] * XE[rr, j]
+            U[m] = np.dot(S.T, DV)
+            for rr in range(nn):
+                for j in range(N):
+                    S[rr, j] = wz[rr] * E_[rr, j]
+            W[m] = np.dot(S.T, EV)
+            for rr in range(nn):
+                for j in range(N):
+                    S[rr, j] = wz[rr] * X2F[rr, j]
+            A0[m] = np.dot(S.T, TV0)
+            for rr in range(nn):
+                for j in range(N):
+                    S[rr, j] = wz[rr] * F_[rr, j]
+            A1[m] = np.dot(S.T, TV1)
+            A2[m] = np.dot(S.T, TV2)
+        wx = WPX[m]   # split index aa = m of the particle-1 reference polynomial
+        for rr in range(nn):
+            for j in range(N):
+                S[rr, j] = wx[rr] * DV[rr, j]
+        Av[m] = np.dot(S.T, ZE)
+        for rr in range(nn):
+            for j in range(N):
+                S[rr, j] = wx[rr] * TV0[rr, j]
+        B0[m] = np.dot(S.T, Z2F)
+        B1[m] = np.dot(S.T, FZ)
+        for rr in range(nn):
+            for j in range(N):
+                S[rr, j] = wx[rr] * TV2[rr, j]
+        B2[m] = np.dot(S.T, Z2F)
+        B3[m] = np.dot(S.T, FZ)
     # perpendicular contractions
     s1_0 = beta + 1.0      # E[R L_0] ;  E[R L_1] = -(beta + 1)
     c_tm = 1.0 / (d - 1.0) - inv_d

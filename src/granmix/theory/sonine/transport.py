@@ -64,7 +64,7 @@ import numba
 import numpy as np
 
 from .basis import NODES_MAX, laguerre_all, laguerre_rule
-from .closed_forms import dense_table, eval_transport_dense
+from .closed_forms import LAM_MAX, LAM_MIN, dense_table, eval_transport_dense
 from .integrals import pair_transport_families
 
 __all__ = ["solve_transport", "make_workspace", "collision_matrices", "source_vectors", "TRANSPORT_OUTPUTS", "source_rule", "N_MAX", "SCHEME_ORDER",
@@ -123,7 +123,7 @@ def make_workspace(N, M):
 @numba.njit(cache=True)
 def _pair(d, N, M, u, lam, cf, fam, mon):
     C, D, L = cf
-    if C.shape[0] > 0:
+    if C.shape[0] > 0 and LAM_MIN <= lam <= LAM_MAX:
         eval_transport_dense(C, D, L, N, M, u, lam, fam, mon)
     else:
         pair_transport_families(d, N, M, u, lam, fam[0], fam[1], fam[2], fam[3])

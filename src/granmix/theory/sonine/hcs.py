@@ -1,0 +1,434 @@
+r"""Homogeneous cooling state with Sonine coefficients up to order ``K + 1`` per species.
+
+The HCS distributions are expanded as
+
+.. math::
+
+    f_i^{(0)} = f_{M,i}\Big[1 + \sum_{k=2}^{K+1} a_{k,i}\,L_k^{(d/2-1)}(y_i)\Big],
+    \qquad y_i = \frac{m_iV^2}{2T_i},\qquad c_i = 2a_{2,i},
+
+(``K = 0``: Maxwellians; ``K = 1``: the fourth cumulants of GMD06).  In the HCS every
+scaled moment is stationary, :math:`\partial_t\langle L_k(y_i)\rangle = 0` with
+:math:`\partial_t y_i = \zeta y_i`, which gives for each species and
+:math:`k = 2, \dots, K+1` (with :math:`y L_k' = kL_k - (k + d/2 - 1)L_{k-1}` and
+:math:`\langle L_k\rangle_i = a_{k,i}\,(d/2)_k/k!`)
+
+.. math::
+
+    \sum_j \frac{1}{n_i\nu_0}\int d\mathbf v\,L_k(y_i)J_{ij}[f_i, f_j]
+    + \zeta_i^*\Big[k\,a_{k,i}h_k - \big(k + \tfrac d2 - 1\big)a_{k-1,i}h_{k-1}\Big] = 0,
+    \qquad h_k = \frac{(d/2)_k}{k!},
+
+where :math:`a_{1,i} = 0` (definition of :math:`T_i`) and the partial cooling rates
+
+.. math::
+
+    \zeta_i^* = \frac 2d\sum_j\frac{1}{n_i\nu_0}\int d\mathbf v\,L_1(y_i)J_{ij}[f_i, f_j]
+
+must be equal (:math:`\zeta_1^* = \zeta_2^*`), which fixes :math:`\gamma = T_1/T_2`.  The
+collision integrals are bilinear in the coefficients of the two species,
+:math:`\sum_{m,n}a_{m,i}a_{n,j}\,\mathrm{pref}_{ij}\,SS_{ij}[k, m, n]`, with the exact
+families of :mod:`.integrals` (closed forms of :mod:`.closed_forms` within their range).
+
+Closures (``closure``):
+
+* ``CLOSURE_LINEAR`` (0): every product of Sonine coefficients is dropped, including
+  :math:`\zeta_i^*a_{k,i}\to\zeta_i^{*(0)}a_{k,i}`; for ``K = 1`` these are exactly the
+  equations of GMD06 / ``granmix.theory.hcs`` (tested to rounding);
+* ``CLOSURE_QUADRATIC`` (1): the truncated moment equations are solved as they stand,
+  with all products of the coefficients of the two colliding particles and the
+  :math:`\zeta_i^*a_{k,i}` terms (Brilliantov & Pöschel's "nonlinear" Sonine
+  approximation, generalized to the mixture).
+
+The system is solved by a damped Newton iteration on :math:`(\ln\gamma, a_{k,i})` started
+from the linear solution, with a homotopy in the restitution coefficients from the
+elastic limit as fallback.  The :math:`x_1`-derivatives at constant :math:`p, T` come
+from implicit differentiation (complex-step partial derivatives of the residual).
+
+References
+----------
+.. [BP06] N. V. Brilliantov and T. Pöschel, "Breakdown of the Sonine expansion for the
+   velocity distribution of granular gases", Europhys. Lett. 74, 424 (2006).
+.. [SM09] A. Santos and J. M. Montanero, "The second and third Sonine coefficients of a
+   freely cooling granular gas revisited", Granular Matter 11, 157 (2009).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from .closed_forms import K_S, LAM_MAX, LAM_MIN, TABLES, eval_scalar_family
+from .basis import laguerre_all
+from .integrals import pair_scalar_family
+
+__all__ = ["CLOSURE_LINEAR", "CLOSURE_QUADRATIC", "K_MAX", "hcs_residual", "solve_hcs_order",
+           "HCS_OUTPUTS"]
+
+CLOSURE_LINEAR = 0
+CLOSURE_QUADRATIC = 1
+#: highest supported HCS order (coefficients a_2 ... a_{K_MAX+1})
+K_MAX = K_S - 1
+
+SS_TABLES = (TABLES[(2, "SS")], TABLES[(3, "SS")])
+
+#: fields of the first output array of :func:`solve_hcs_order` (the a's are separate)
+HCS_OUTPUTS = ("gamma", "gamma1", "gamma2", "zeta", "dzeta", "dgamma", "dgamma1", "dgamma2",
+               "ok", "newton_iterations")
+
+
+@numba.njit(cache=True)
+def _families(d, K, u, lam, out):
+    """SS[k, m, n] (k, m, n <= K + 1) of one pair into ``out``."""
+    idx, co = SS_TABLES[1] if d == 3.0 else SS_TABLES[0]
+    if K + 1 <= K_S and LAM_MIN <= lam.real <= LAM_MAX:
+        eval_scalar_family(idx, co, K + 1, K + 1, K + 1, u, lam, out)
+    else:
+        pair_scalar_family(d, K + 1, K + 1, K + 1, u, lam, out)
+
+
+@numba.njit(cache=True)
+def _h(k, d):
+    return math.exp(math.lgamma(k + d / 2.0) - math.lgamma(k + 1.0) - math.lgamma(d / 2.0))
+
+
+@numba.njit(cache=True)
+def hcs_residual(d, K, closure, x1, gamma, a, mu12, mu21, s11, s22, alpha12, fself, res):
+    r"""Residual of the HCS equations of order ``K`` at temperature ratio ``gamma``.
+
+    Parameters
+    ----------
+    a : array (2, K+2)
+        Sonine coefficients, ``a[i, 0] = 1``, ``a[i, 1] = 0`` (real or complex).
+    fself : array (2, K+2, K+2, K+2)
+        Like-particle families ``SS`` of species 1 and 2 (depend on :math:`\alpha_{ii}` only).
+    res : array (2K + 1,)
+        Output: ``res[0] = zeta_1* - zeta_2*``, then the moment equations of species 1
+        (k = 2..K+1) and species 2.
+
+    Returns
+    -------
+    zeta1, zeta2 : the partial cooling rates (same dtype as ``gamma``/``a``).
+    """
+    one = gamma * 0.0 + x1 * 0.0 + a[0, 0] * 0.0 + 1.0
+    x = (x1 * one, (1.0 - x1) * one)
+    g1 = gamma / (x1 * gamma + (1.0 - x1))
+    g2 = 1.0 / (x1 * gamma + (1.0 - x1))
+    th = (1.0 / (mu21 * g1), 1.0 / (mu12 * g2))
+    mu_ji = (mu21, mu12)
+    s = (s11, s22)
+    sp = 2.0 * math.pi ** ((d - 1.0) / 2.0) / math.gamma(d / 2.0)
+    nk = K + 2
+    fc = np.zeros((2, nk, nk, nk)) * one
+    for i in range(2):
+        j = 1 - i
+        u = th[j] / (th[i] + th[j])
+        _families(d, K, u, mu_ji[i] * (1.0 + alpha12) / u, fc[i])
+    zeta = [one, one]
+    C = np.zeros((2, nk)) * one
+    C0 = np.zeros(2) * one
+    for i in range(2):
+        j = 1 - i
+        prs = x[i] * s[i] * sp * np.sqrt(2.0 / th[i])
+        prc = x[j] * sp * np.sqrt(1.0 / th[i] + 1.0 / th[j])
+        for k in range(1, nk):
+            tot = 0.0 * one
+            for m in range(nk):
+                for n in range(nk):
+                    if closure == CLOSURE_LINEAR and m > 0 and n > 0:
+                        continue
+                    tot += a[i, m] * (prs * a[i, n] * fself[i, k, m, n] + prc * a[j, n] * fc[i, k, m, n])
+            C[i, k] = tot
+        C0[i] = prs * fself[i, 1, 0, 0] + prc * fc[i, 1, 0, 0]
+        zeta[i] = (2.0 / d) * C[i, 1]
+    res[0] = zeta[0] - zeta[1]
+    for i in range(2):
+        zi = (2.0 / d) * C0[i] if closure == CLOSURE_LINEAR else zeta[i]
+        for k in range(2, nk):
+            res[1 + i * K + (k - 2)] = C[i, k] + zi * (k * a[i, k] * _h(k, d) - (k + d / 2.0 - 1.0) * a[i, k - 1] * _h(k - 1, d))
+    return zeta[0], zeta[1]
+
+
+@numba.njit(cache=True)
+def _pack(s, a, K, z):
+    z[0] = s
+    for i in range(2):
+        for k in range(2, K + 2):
+            z[1 + i * K + (k - 2)] = a[i, k]
+
+
+@numba.njit(cache=True)
+def _unpack(z, K, a):
+    s = z[0]
+    for i in range(2):
+        a[i, 0] = 1.0
+        a[i, 1] = 0.0
+        for k in range(2, K + 2):
+            a[i, k] = z[1 + i * K + (k - 2)]
+    return s
+
+
+@numba.njit(cache=True)
+def _residual_z(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, res):
+    a = np.zeros((2, K + 2)) * (z[0] * 0.0 + 1.0)
+    s = _unpack(z, K, a)
+    return hcs_residual(d, K, closure, x1, np.exp(s), a, mu12, mu21, s11, s22, alpha12, fself, res)
+
+
+@numba.njit(cache=True)
+def _jacobian(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, J):
+    n = 2 * K + 1
+    h = 1e-30
+    zc = z.astype(np.complex128)
+    rc = np.zeros(n, dtype=np.complex128)
+    for c in range(n):
+        zc[c] = complex(z[c], h)
+        _residual_z(d, K, closure, x1, zc, mu12, mu21, s11, s22, alpha12, fself, rc)
+        for r in range(n):
+            J[r, c] = rc[r].imag / h
+        zc[c] = z[c]
+
+
+@numba.njit(cache=True)
+def _newton(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, maxit):
+    """Damped Newton on z = (ln gamma, a); returns (converged, iterations)."""
+    n = 2 * K + 1
+    r = np.zeros(n)
+    J = np.zeros((n, n))
+    rt = np.zeros(n)
+    _residual_z(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, r)
+    nr = np.sqrt(np.sum(r * r))
+    for it in range(maxit):
+        if not math.isfinite(nr):
+            return False, it
+        _jacobian(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, J)
+        try:
+            dz = np.linalg.solve(J, -r)
+        except Exception:  # singular Jacobian
+            return False, it
+        step = 1.0
+        accepted = False
+        for _ in range(30):
+            zt = z + step * dz
+            _residual_z(d, K, closure, x1, zt, mu12, mu21, s11, s22, alpha12, fself, rt)
+            nt = np.sqrt(np.sum(rt * rt))
+            if math.isfinite(nt) and nt < (1.0 - 1e-4 * step) * nr:
+                accepted = True
+                break
+            step *= 0.5
+        if not accepted:
+            # no decrease possible: converged to rounding if the step is tiny
+            return np.max(np.abs(dz)) < 1e-12 * (1.0 + np.max(np.abs(z))), it
+        z[:] = zt
+        r[:] = rt
+        nr = nt
+        if np.max(np.abs(step * dz)) < 1e-14 * (1.0 + np.max(np.abs(z))):
+            return True, it + 1
+    return False, maxit
+
+
+@numba.njit(cache=True)
+def self_families(d, K, alpha11, alpha22):
+    """Like-particle families of both species (they depend only on :math:`\\alpha_{ii}`)."""
+    nk = K + 2
+    fself = np.zeros((2, nk, nk, nk))
+    _families(d, K, 0.5, 1.0 + alpha11, fself[0])
+    if alpha22 == alpha11:
+        fself[1, :, :, :] = fself[0]
+    else:
+        _families(d, K, 0.5, 1.0 + alpha22, fself[1])
+    return fself
+
+
+@numba.njit(cache=True)
+def solve_hcs_order(d, K, closure, x1, mu12, mu21, s11, s22, alpha11, alpha22, alpha12, s0, a0,
+                    out, a_out, da_out):
+    r"""Solve the HCS of order ``K`` (closure ``closure``); fill the outputs.
+
+    Parameters
+    ----------
+    d : float
+        Dimension.
+    K : int
+        HCS order (1 <= K <= :data:`K_MAX`): coefficients :math:`a_2 \dots a_{K+1}`.
+    closure : int
+        :data:`CLOSURE_LINEAR` or :data:`CLOSURE_QUADRATIC`.
+    x1, mu12, mu21, s11, s22, alpha11, alpha22, alpha12 : float
+        Mixture parameters.
+    s0 : float
+        Starting :math:`\ln\gamma` (e.g. the first-Sonine root).
+    a0 : array (2, K+2)
+        Starting coefficients (e.g. the first-Sonine :math:`c_i/2` padded with zeros).
+    out : array (len(HCS_OUTPUTS),)
+        :math:`\gamma, \gamma_1, \gamma_2, \zeta^*`, :math:`d\zeta^*/dx_1`,
+        :math:`d\gamma/dx_1`, :math:`d\gamma_i/dx_1`, converged flag (1.0/0.0), Newton
+        iterations.
+    a_out, da_out : array (2, K+2)
+        The coefficients :math:`a_{k,i}` and their :math:`x_1`-derivatives.
+    """
+    n = 2 * K + 1
+    fself = self_families(d, K, alpha11, alpha22)
+    z = np.zeros(n)
+    _pack(s0, a0, K, z)
+    ok, its = _newton(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, 60)
+    if not ok:
+        # homotopy in the restitution coefficients from the elastic limit
+        z[:] = 0.0
+        ok = True
+        nsteps = 20
+        for step in range(1, nsteps + 1):
+            t = step / nsteps
+            b11 = 1.0 - t * (1.0 - alpha11)
+            b22 = 1.0 - t * (1.0 - alpha22)
+            b12 = 1.0 - t * (1.0 - alpha12)
+            fs = self_families(d, K, b11, b22)
+            ok_t, it_t = _newton(d, K, closure, x1, z, mu12, mu21, s11, s22, b12, fs, 60)
+            its += it_t
+            if not ok_t:
+                ok = False
+                break
+    a = np.zeros((2, K + 2))
+    s = _unpack(z, K, a)
+    r = np.zeros(n)
+    zeta1, zeta2 = _residual_z(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, r)
+    gamma = math.exp(s)
+    den = x1 * gamma + (1.0 - x1)
+    out[0] = gamma
+    out[1] = gamma / den
+    out[2] = 1.0 / den
+    out[3] = zeta1
+    # implicit differentiation: J dz/dx1 = -dR/dx1 (complex step in x1 at fixed z)
+    J = np.zeros((n, n))
+    _jacobian(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, J)
+    h = 1e-30
+    zc = z.astype(np.complex128)
+    rc = np.zeros(n, dtype=np.complex128)
+    ac = np.zeros((2, K + 2), dtype=np.complex128)
+    sc = _unpack(zc, K, ac)
+    zc1, zc2 = hcs_residual(d, K, closure, complex(x1, h), np.exp(sc), ac, mu12, mu21, s11, s22,
+                            alpha12, fself, rc)
+    rx = np.empty(n)
+    for k in range(n):
+        rx[k] = rc[k].imag / h
+    dz = np.linalg.solve(J, -rx)
+    # total derivative of zeta1 = partial along x1 + along z
+    zcz = z.astype(np.complex128)
+    dzeta = zc1.imag / h
+    for c in range(n):
+        zcz[c] = complex(z[c], h)
+        z1c, _ = _residual_z(d, K, closure, x1, zcz, mu12, mu21, s11, s22, alpha12, fself, rc)
+        dzeta += dz[c] * z1c.imag / h
+        zcz[c] = z[c]
+    dgamma = gamma * dz[0]
+    out[4] = dzeta
+    out[5] = dgamma
+    # gamma1 = gamma/(x1 gamma + x2), gamma2 = 1/(x1 gamma + x2)
+    out[6] = (dgamma * den - gamma * ((gamma - 1.0) + x1 * dgamma)) / (den * den)
+    out[7] = -((gamma - 1.0) + x1 * dgamma) / (den * den)
+    out[8] = 1.0 if ok else 0.0
+    out[9] = its
+    for i in range(2):
+        for k in range(K + 2):
+            a_out[i, k] = a[i, k]
+            da_out[i, k] = 0.0
+        for k in range(2, K + 2):
+            da_out[i, k] = dz[1 + i * K + (k - 2)]
+
+
+#: a truncated HCS distribution whose negative part holds more than this fraction of the
+#: particles of its species is flagged ``distribution_negative``
+NEGATIVE_FRACTION_TOL = 1e-4
+#: a Sonine coefficient larger than this in magnitude is not a small correction: the
+#: truncated expansion is flagged ``hcs_untrusted``
+SONINE_COEFFICIENT_MAX = 0.5
+_Y_SCAN = 80.0          # beyond y = 80 the Maxwellian weight is below e^-80 y^(d/2-1)
+_N_SCAN = 160
+
+
+@numba.njit(cache=True)
+def _pi_poly(d, a, K, y, L):
+    laguerre_all(d / 2.0 - 1.0, y, K + 2, L)
+    s = 1.0
+    for k in range(2, K + 2):
+        s += a[k] * L[k]
+    return s
+
+
+@numba.njit(cache=True)
+def negative_fraction(d, a, K):
+    r"""Fraction of the particles of one species in the negative part of its truncated HCS
+    distribution.
+
+    .. math::
+
+        \phi_- = \frac{1}{\Gamma(d/2)}\int_0^\infty dy\, y^{d/2-1}e^{-y}
+        \max\{0, -\Pi(y)\},\qquad \Pi(y) = 1 + \sum_{k=2}^{K+1}a_kL_k^{(d/2-1)}(y).
+
+    The sign changes of :math:`\Pi` are located on a grid of 160 points in
+    :math:`0\le y\le 80` (refined by bisection), and :math:`|\Pi|` is integrated between
+    consecutive zeros with a 24-point Gauss–Legendre rule (relative accuracy ~1e-8, ample
+    for a threshold).  ``0.0`` when :math:`\Pi > 0` at every grid point (the usual case;
+    e.g. a negative :math:`c` with :math:`K = 1` makes :math:`\Pi < 0` only far in the tail,
+    where the weight is negligible, and that is what this measures).
+
+    Parameters
+    ----------
+    d : float
+        Dimension.
+    a : array (K+2,)
+        Sonine coefficients of the species (``a[0] = 1``, ``a[1] = 0``).
+    K : int
+        HCS order.
+    """
+    if K < 1:
+        return 0.0
+    L = np.empty(K + 2)
+    h = _Y_SCAN / _N_SCAN
+    roots = np.empty(2 * K + 4)
+    nr = 0
+    prev = _pi_poly(d, a, K, 0.0, L)
+    any_neg = prev < 0.0
+    for i in range(1, _N_SCAN + 1):
+        y = i * h
+        cur = _pi_poly(d, a, K, y, L)
+        if cur < 0.0:
+            any_neg = True
+        if (cur < 0.0) != (prev < 0.0) and nr < roots.shape[0]:
+            lo = y - h
+            hi = y
+            flo = prev
+            for _ in range(60):
+                mid = 0.5 * (lo + hi)
+                fm = _pi_poly(d, a, K, mid, L)
+                if (fm < 0.0) == (flo < 0.0):
+                    lo = mid
+                    flo = fm
+                else:
+                    hi = mid
+            roots[nr] = 0.5 * (lo + hi)
+            nr += 1
+        prev = cur
+    if not any_neg:
+        return 0.0
+    # intervals [0, r0], [r0, r1], ..., [r_last, Y_SCAN] (+ tail estimate ignored: < e^-80)
+    xg, wg = _GL24
+    total = 0.0
+    lo = 0.0
+    gam = math.gamma(d / 2.0)
+    for k in range(nr + 1):
+        hi = roots[k] if k < nr else _Y_SCAN
+        mid = 0.5 * (lo + hi)
+        if _pi_poly(d, a, K, mid, L) < 0.0:
+            half = 0.5 * (hi - lo)
+            for t in range(xg.shape[0]):
+                y = mid + half * xg[t]
+                v = -_pi_poly(d, a, K, y, L)
+                if v > 0.0:
+                    total += half * wg[t] * v * y ** (d / 2.0 - 1.0) * math.exp(-y)
+        lo = hi
+    return total / gam
+
+
+_GL24 = tuple(np.polynomial.legendre.leggauss(24))
