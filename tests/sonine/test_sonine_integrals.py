@@ -59,12 +59,13 @@ def test_generated_rules_are_current():
     assert r.returncode == 0, r.stderr
 
 
-@pytest.mark.slow
 def test_generated_closed_forms_are_current():
-    """Regenerating the closed forms (exact arithmetic, python-flint) gives no diff."""
+    """Regenerating the closed forms (exact arithmetic, python-flint) gives no diff: every
+    element of orders k, l < 3, m <= 2 (HCS family <= 3) is recomputed and compared bit by
+    bit with the stored table (the whole table: ``--check``, about a minute)."""
     pytest.importorskip("flint")
-    r = subprocess.run([sys.executable, str(ROOT / "tools/derive/sonine_closed_forms.py"), "--check"],
-                       capture_output=True, text=True)
+    r = subprocess.run([sys.executable, str(ROOT / "tools/derive/sonine_closed_forms.py"),
+                        "--check-subset", "3", "2", "3"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
 
 

@@ -27,8 +27,9 @@ loses up to five digits at N = 5; the Bernstein basis is well conditioned on [0,
 
 Run from the repository root (needs ``pip install python-flint``, a development tool):
 
-    python tools/derive/sonine_closed_forms.py             # rewrite the data file
-    python tools/derive/sonine_closed_forms.py --check     # exit 1 if it would change
+    python tools/derive/sonine_closed_forms.py                     # rewrite the data file (~1 min)
+    python tools/derive/sonine_closed_forms.py --check             # exit 1 if it would change
+    python tools/derive/sonine_closed_forms.py --check-subset 3 2 3  # the same for low orders (s)
 """
 from __future__ import annotations
 
@@ -49,7 +50,7 @@ except ImportError:  # pragma: no cover - development tool
     flint = None
 
 #: orders covered by the closed forms (k, l < N_CF; reference polynomials m <= M_CF)
-N_CF = 5
+N_CF = 6
 M_CF = 4
 #: scalar (HCS) family: test orders k <= K_S, particle orders m, n <= K_S
 K_S = 5
@@ -323,10 +324,46 @@ def _serialize(arrays: dict) -> bytes:
     return buf.getvalue()
 
 
+def check_subset(N: int, M: int, K: int) -> list[str]:
+    """Regenerate the elements with k, l < N, m <= M (SS: all orders <= K) and compare them,
+    coefficient by coefficient, with the stored file; returns the list of mismatches.  Each
+    element is computed independently of the table size, so this is an exact check of a
+    part of the table (fast enough for the test suite)."""
+    global N_CF, M_CF, K_S
+    saved = (N_CF, M_CF, K_S)
+    N_CF, M_CF, K_S = N, M, K
+    try:
+        new = generate()
+    finally:
+        N_CF, M_CF, K_S = saved
+    bad = []
+    with np.load(TARGET) as cur:
+        for d in DIMENSIONS:
+            for f in FAMILIES + ("SS",):
+                ni, nc = new[f"d{d}_{f}_index"], new[f"d{d}_{f}_coef"]
+                ci, cc = cur[f"d{d}_{f}_index"], cur[f"d{d}_{f}_coef"]
+                for key in np.ndindex(ni.shape[:3]):
+                    o1, du1, dl1 = ni[key]
+                    o2, du2, dl2 = ci[key]
+                    a = nc[o1:o1 + (du1 + 1) * (dl1 + 1)]
+                    b = cc[o2:o2 + (du2 + 1) * (dl2 + 1)]
+                    if (du1, dl1) != (du2, dl2) or not np.array_equal(a, b):
+                        bad.append(f"d={d} {f}{key}")
+    return bad
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--check", action="store_true", help="exit 1 if the data file is out of date")
+    ap.add_argument("--check-subset", nargs=3, type=int, metavar=("N", "M", "K"),
+                    help="exit 1 if the elements of orders < N, <= M (SS <= K) differ from the file")
     args = ap.parse_args(argv)
+    if args.check_subset:
+        bad = check_subset(*args.check_subset)
+        if bad:
+            print(f"{len(bad)} elements differ from {TARGET}, e.g. {bad[:3]}", file=sys.stderr)
+            return 1
+        return 0
     arrays = generate(verbose=True)
     if args.check:
         with np.load(TARGET) as cur:
