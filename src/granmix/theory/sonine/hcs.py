@@ -32,13 +32,20 @@ families of :mod:`.integrals` (closed forms of :mod:`.closed_forms` within their
 
 Closures (``closure``):
 
-* ``CLOSURE_LINEAR`` (0): every product of Sonine coefficients is dropped, including
+* ``"linear"`` (0): every product of Sonine coefficients is dropped, including
   :math:`\zeta_i^*a_{k,i}\to\zeta_i^{*(0)}a_{k,i}`; for ``K = 1`` these are exactly the
   equations of GMD06 / ``granmix.theory.hcs`` (tested to rounding);
-* ``CLOSURE_QUADRATIC`` (1): the truncated moment equations are solved as they stand,
-  with all products of the coefficients of the two colliding particles and the
-  :math:`\zeta_i^*a_{k,i}` terms (Brilliantov & Pöschel's "nonlinear" Sonine
-  approximation, generalized to the mixture).
+* ``"quadratic"`` (1): the moment equations to second order in the coefficients (all
+  products :math:`a_{m,i}a_{n,j}` of the collision integrals and
+  :math:`\zeta^{*(1)}a_{k,i}` kept, the cubic :math:`\zeta^{*(2)}a_{k,i}` dropped);
+* ``"full"`` (2): the truncated moment equations as they stand (the exact consequence of
+  the truncated distribution; the "nonlinear" Sonine approximation of Brilliantov &
+  Pöschel, generalized to the mixture).
+
+The moment equations in the Laguerre form used here are constant linear combinations of
+the power-moment hierarchy :math:`\int V^{2k}J = -k\zeta n\langle V^{2k}\rangle` used in
+the literature (and in ``tools/derive/single_gas_hcs.py``), so each closure is the same
+truncation in either form.
 
 The system is solved by a damped Newton iteration on :math:`(\ln\gamma, a_{k,i})` started
 from the linear solution, with a homotopy in the restitution coefficients from the
@@ -64,11 +71,14 @@ from .closed_forms import K_S, LAM_MAX, LAM_MIN, TABLES, eval_scalar_family
 from .basis import laguerre_all
 from .integrals import pair_scalar_family
 
-__all__ = ["CLOSURE_LINEAR", "CLOSURE_QUADRATIC", "K_MAX", "hcs_residual", "solve_hcs_order",
+__all__ = ["CLOSURE_LINEAR", "CLOSURE_QUADRATIC", "CLOSURE_FULL", "CLOSURES", "K_MAX", "hcs_residual", "solve_hcs_order",
            "HCS_OUTPUTS"]
 
 CLOSURE_LINEAR = 0
 CLOSURE_QUADRATIC = 1
+CLOSURE_FULL = 2
+#: closure names (granmix.models) -> codes
+CLOSURES = {"linear": CLOSURE_LINEAR, "quadratic": CLOSURE_QUADRATIC, "full": CLOSURE_FULL}
 #: highest supported HCS order (coefficients a_2 ... a_{K_MAX+1})
 K_MAX = K_S - 1
 
@@ -126,28 +136,33 @@ def hcs_residual(d, K, closure, x1, gamma, a, mu12, mu21, s11, s22, alpha12, fse
         j = 1 - i
         u = th[j] / (th[i] + th[j])
         _families(d, K, u, mu_ji[i] * (1.0 + alpha12) / u, fc[i])
-    zeta = [one, one]
-    C = np.zeros((2, nk)) * one
-    C0 = np.zeros(2) * one
+    # collision moments split by their degree in the Sonine coefficients (0, 1, 2)
+    C = np.zeros((3, 2, nk)) * one
     for i in range(2):
         j = 1 - i
         prs = x[i] * s[i] * sp * np.sqrt(2.0 / th[i])
         prc = x[j] * sp * np.sqrt(1.0 / th[i] + 1.0 / th[j])
         for k in range(1, nk):
-            tot = 0.0 * one
             for m in range(nk):
                 for n in range(nk):
-                    if closure == CLOSURE_LINEAR and m > 0 and n > 0:
-                        continue
-                    tot += a[i, m] * (prs * a[i, n] * fself[i, k, m, n] + prc * a[j, n] * fc[i, k, m, n])
-            C[i, k] = tot
-        C0[i] = prs * fself[i, 1, 0, 0] + prc * fc[i, 1, 0, 0]
-        zeta[i] = (2.0 / d) * C[i, 1]
+                    deg = (1 if m > 0 else 0) + (1 if n > 0 else 0)
+                    C[deg, i, k] += a[i, m] * (prs * a[i, n] * fself[i, k, m, n] + prc * a[j, n] * fc[i, k, m, n])
+    zeta_lin = ((2.0 / d) * (C[0, 0, 1] + C[1, 0, 1]), (2.0 / d) * (C[0, 1, 1] + C[1, 1, 1]))
+    zeta_full = (zeta_lin[0] + (2.0 / d) * C[2, 0, 1], zeta_lin[1] + (2.0 / d) * C[2, 1, 1])
+    zeta = zeta_lin if closure == CLOSURE_LINEAR else zeta_full
     res[0] = zeta[0] - zeta[1]
     for i in range(2):
-        zi = (2.0 / d) * C0[i] if closure == CLOSURE_LINEAR else zeta[i]
+        if closure == CLOSURE_LINEAR:
+            zi = (2.0 / d) * C[0, i, 1]
+        elif closure == CLOSURE_QUADRATIC:
+            zi = zeta_lin[i]
+        else:
+            zi = zeta_full[i]
         for k in range(2, nk):
-            res[1 + i * K + (k - 2)] = C[i, k] + zi * (k * a[i, k] * _h(k, d) - (k + d / 2.0 - 1.0) * a[i, k - 1] * _h(k - 1, d))
+            coll = C[0, i, k] + C[1, i, k]
+            if closure != CLOSURE_LINEAR:
+                coll += C[2, i, k]
+            res[1 + i * K + (k - 2)] = coll + zi * (k * a[i, k] * _h(k, d) - (k + d / 2.0 - 1.0) * a[i, k - 1] * _h(k - 1, d))
     return zeta[0], zeta[1]
 
 
