@@ -35,24 +35,48 @@ def test_xarray_inputs_broadcast_by_dimension_name():
 
 
 @pytest.mark.parametrize(
-    "kw, name",
+    "key, value, name",
     [
-        (dict(alpha=1.2), "alpha11"),
-        (dict(alpha=0.0), "alpha11"),
-        (dict(alpha=0.9, x1=1.0), "x1"),
-        (dict(alpha=0.9, x1=0.0), "x1"),
-        (dict(alpha=0.9, mass_ratio=-1.0), "mass_ratio"),
-        (dict(alpha=0.9, size_ratio=0.0), "size_ratio"),
-        (dict(alpha=0.9, T=0.0), "T"),
-        (dict(alpha=0.9, n=float("nan")), "n"),
-        (dict(alpha=0.9, m2="heavy"), "m2"),
+        ("alpha", 1.2, "alpha"),
+        ("alpha", 0.0, "alpha"),
+        ("alpha22", 1.2, "alpha22"),
+        ("x1", 1.0, "x1"),
+        ("x1", 0.0, "x1"),
+        ("mass_ratio", -1.0, "mass_ratio"),
+        ("size_ratio", 0.0, "size_ratio"),
+        ("T", 0.0, "T"),
+        ("n", float("nan"), "n"),
+        ("m2", "heavy", "m2"),
+        ("m2", True, "m2"),
     ],
 )
-def test_scalar_bad_input_raises_value_error_naming_parameter_and_range(kw, name):
-    args = dict(mass_ratio=2.0, size_ratio=1.0, x1=0.3)
-    args.update(kw)
-    with pytest.raises(ValueError, match=rf"invalid {name}=.*must be a finite number in [\[(]"):
-        granmix.evaluate(**args)
+def test_bad_input_raises_value_error_naming_parameter_and_range(key, value, name):
+    """errors="raise": the message names the parameter as given, its value and its range,
+    for a scalar and for the same value inside an array (then with its index)."""
+    if key in ("alpha11", "alpha22", "alpha12"):
+        args = dict(mass_ratio=2.0, size_ratio=1.0, x1=0.3, alpha11=0.9, alpha22=0.9, alpha12=0.9)
+    else:
+        args = dict(mass_ratio=2.0, size_ratio=1.0, x1=0.3, alpha=0.9)
+    with pytest.raises(ValueError, match=rf"^invalid {name}=\S+: must be a finite number in [\[(]"):
+        granmix.evaluate(**dict(args, **{key: value}), errors="raise")
+    with pytest.raises(ValueError, match=rf"^invalid {name}=\S+ at index \(1,\): must be a finite number in [\[(]"):
+        granmix.evaluate(**dict(args, **{key: np.array([0.5, value], dtype=object)}), errors="raise")
+
+
+def test_one_error_policy_for_scalars_and_arrays():
+    """Default errors="flag": a bad scalar gives NaN and status invalid_input exactly like the
+    same value in a one-element array (issue 11; a bad scalar used to raise)."""
+    scalar = granmix.evaluate(2.0, 1.0, 1.3, alpha=0.9)
+    array = granmix.evaluate(2.0, 1.0, [1.3], alpha=0.9)
+    assert int(scalar["status"]) == st.INVALID_INPUT == int(array["status"][0])
+    assert str(scalar["status_text"].values) == "invalid_input"
+    for k in granmix.OUTPUT_NAMES[1:]:
+        assert np.isnan(float(scalar[k])) and np.isnan(float(array[k][0])), k
+    for kw in (dict(x1=1.3), dict(x1=[1.3])):
+        with pytest.raises(ValueError, match="invalid x1=1.3"):
+            granmix.evaluate(2.0, 1.0, alpha=0.9, errors="raise", **kw)
+    with pytest.raises(ValueError, match="invalid errors='ignore'"):
+        granmix.evaluate(2.0, 1.0, 0.3, alpha=0.9, errors="ignore")
 
 
 def test_array_bad_points_are_nan_with_status_and_the_rest_is_computed():

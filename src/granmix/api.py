@@ -13,13 +13,14 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from .theory import kernel as _kernel
+from . import inputs
 from . import status as st
-from .theory.parameters import INPUT_SPECS, dimension_check, invalid_mask, validate_scalar
+from .inputs import INPUT_SPECS, check_dimension
+from .theory import kernel as _kernel
 
 __all__ = ["evaluate", "Approximation", "OUTPUT_NAMES", "INPUT_NAMES", "OUTPUT_META"]
 
-INPUT_NAMES = _kernel.INPUTS
+INPUT_NAMES = inputs.INPUT_NAMES
 OUTPUT_NAMES = ("status",) + _kernel.OUTPUTS
 
 _U_D = "sqrt(T/m2) / sigma2^(d-1)"
@@ -88,7 +89,7 @@ class Approximation:
     equipartition: bool = False
 
     def __post_init__(self):
-        object.__setattr__(self, "dimension", dimension_check(self.dimension))
+        object.__setattr__(self, "dimension", check_dimension(self.dimension))
 
     def attrs(self) -> dict:
         return {
@@ -98,23 +99,6 @@ class Approximation:
             "sonine": "first Sonine for mass flux and viscosity, second Sonine for heat flux",
             "nu0": "sqrt(pi) n sigma12^(d-1) v0, v0 = sqrt(2 T (m1+m2)/(m1 m2))",
         }
-
-
-def _as_float_array(value):
-    if isinstance(value, xr.DataArray):
-        return value
-    try:
-        return np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        # non-numeric entries become NaN (flagged invalid), elementwise
-        arr = np.asarray(value, dtype=object)
-        flat = np.empty(arr.size, dtype=float)
-        for k, v in enumerate(arr.ravel()):
-            try:
-                flat[k] = float(v)
-            except (TypeError, ValueError):
-                flat[k] = np.nan
-        return flat.reshape(arr.shape)
 
 
 def evaluate(
@@ -133,6 +117,7 @@ def evaluate(
     dimension: int = 3,
     cumulants: bool = True,
     equipartition: bool = False,
+    errors: str = "flag",
 ) -> xr.Dataset:
     r"""Temperature ratio, cooling rate and every Navier–Stokes transport coefficient.
 
@@ -161,6 +146,11 @@ def evaluate(
         Include the HCS cumulants :math:`c_i` (default) or use Maxwellian reference states.
     equipartition : bool
         Force :math:`\gamma = 1` (see :class:`Approximation`).
+    errors : {"flag", "raise"}
+        Error policy for invalid inputs, the same for scalars and arrays.  ``"flag"``
+        (default): invalid points get NaN outputs and status ``invalid_input``, the rest is
+        computed.  ``"raise"``: :class:`ValueError` naming the first invalid parameter, its
+        value (and index, for arrays) and its valid range.
 
     Returns
     -------
@@ -172,8 +162,9 @@ def evaluate(
     Raises
     ------
     ValueError
-        If every input is a scalar and one is out of range (message names the parameter
-        and its valid range), or if ``dimension`` is not 2 or 3.
+        With ``errors="raise"``, if an input is out of range; always, if the restitution
+        coefficients are given inconsistently (``alpha`` together with ``alpha11``, ...) or an
+        approximation argument is invalid.
 
     Examples
     --------
@@ -184,43 +175,15 @@ def evaluate(
     ['ok', 'ok']
     """
     approx = Approximation(dimension, bool(cumulants), bool(equipartition))
-    if alpha is not None:
-        if any(a is not None for a in (alpha11, alpha22, alpha12)):
-            raise ValueError("give either alpha or alpha11/alpha22/alpha12, not both")
-        alpha11 = alpha22 = alpha12 = alpha
-    missing = [k for k, v in (("alpha11", alpha11), ("alpha22", alpha22), ("alpha12", alpha12)) if v is None]
-    if missing:
-        raise ValueError(f"missing restitution coefficient(s): {', '.join(missing)} (or give alpha)")
-    raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, alpha11=alpha11, alpha22=alpha22,
-               alpha12=alpha12, m2=m2, sigma2=sigma2, n=n, T=T)
-    values = {k: _as_float_array(v) for k, v in raw.items()}
-
-    use_xr = any(isinstance(v, xr.DataArray) for v in values.values())
-    if use_xr:
-        das = xr.broadcast(*[v if isinstance(v, xr.DataArray) else xr.DataArray(v) for v in values.values()])
-        dims = das[0].dims
-        coords = das[0].coords
-        arrays = [np.asarray(da.transpose(*dims).values, dtype=float) for da in das]
-    else:
-        arrays = np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in values.values()])
-        shape = arrays[0].shape
-        dims = ("point",) if len(shape) == 1 else tuple(f"dim_{k}" for k in range(len(shape)))
-        coords = None
-    shape = arrays[0].shape
-    scalar = len(shape) == 0
-
-    valid = np.ones(shape, dtype=bool)
-    for name, arr in zip(INPUT_NAMES, arrays):
-        bad = invalid_mask(name, arr)
-        if scalar and bool(bad):
-            validate_scalar(name, raw[name])  # raises with the message
-        valid &= ~bad
-
-    columns = tuple(np.ascontiguousarray(a, dtype=float).reshape(-1) for a in arrays)
+    alphas, names = inputs.resolve_restitution(alpha, alpha11, alpha22, alpha12)
+    raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
+    batch = inputs.prepare(raw, names, errors)
+    dims, coords, shape = batch.dims, batch.coords, batch.shape
+    columns = batch.columns()
     npts = columns[0].shape[0]
     out = np.empty((npts, len(_kernel.OUTPUTS)), dtype=float)
     code = np.empty(npts, dtype=np.int64)
-    _kernel.evaluate_batch(columns, np.ascontiguousarray(valid).reshape(-1), float(approx.dimension),
+    _kernel.evaluate_batch(columns, np.ascontiguousarray(batch.valid).reshape(-1), float(approx.dimension),
                            approx.cumulants, approx.equipartition, out, code)
 
     data_vars = {}
@@ -231,7 +194,8 @@ def evaluate(
         long_name, units, ref = OUTPUT_META[name]
         data_vars[name] = (dims, out[:, k].reshape(shape), {"long_name": long_name, "units": units,
                                                            "reference": ref})
-    for name, arr in zip(INPUT_NAMES, arrays):
+    for name in INPUT_NAMES:
+        arr = batch.arrays[name]
         data_vars["input_" + name] = (dims, arr, {"long_name": f"input {name}",
                                                   "valid_range": INPUT_SPECS[name].range_text()})
     attrs = approx.attrs()

@@ -293,15 +293,13 @@ def phenomenological_coefficients(result):
     import xarray as xr
 
     from ..api import evaluate
+    from ..inputs import INPUT_NAMES, relabelled
 
     d = int(result.attrs.get("dimension", 3))
-    inp = {k: np.asarray(result["input_" + k]) for k in
-           ("mass_ratio", "size_ratio", "x1", "alpha11", "alpha22", "alpha12", "m2", "sigma2", "n", "T")}
+    inp = {k: np.asarray(result["input_" + k]) for k in INPUT_NAMES}
     opts = dict(dimension=d, cumulants=bool(result.attrs.get("cumulants", 1)),
                 equipartition=bool(result.attrs.get("equipartition", 0)))
-    swapped = evaluate(1.0 / inp["mass_ratio"], 1.0 / inp["size_ratio"], 1.0 - inp["x1"], inp["alpha22"],
-                       inp["alpha11"], inp["alpha12"], m2=inp["mass_ratio"] * inp["m2"],
-                       sigma2=inp["size_ratio"] * inp["sigma2"], n=inp["n"], T=inp["T"], **opts)
+    swapped = evaluate(**relabelled(inp), **opts)
     m2, n, T, x1 = inp["m2"], inp["n"], inp["T"], inp["x1"]
     m1 = inp["mass_ratio"] * m2
     rho1, rho2 = n * x1 * m1, n * (1 - x1) * m2

@@ -31,6 +31,7 @@ from itertools import permutations
 import numpy as np
 
 from .._jit import jitable
+from ..inputs import mean_free_path, sigma12
 
 __all__ = [
     "hydrodynamic_matrices",
@@ -42,7 +43,7 @@ __all__ = [
     "longitudinal_modes",
     "critical_wavelength",
     "max_stable_box",
-    "mean_free_path",
+    "mean_free_path",  # re-exported from granmix.inputs
 ]
 
 
@@ -376,31 +377,6 @@ def longitudinal_modes(result, k, d=None):
     return _track(w, v)
 
 
-def mean_free_path(n, sigma12, d=3):
-    r"""Effective mean free path :math:`\ell_H = 1/(\sqrt{\pi}\, n\sigma_{12}^{d-1})` (GMD06 (5.2)).
-
-    Parameters
-    ----------
-    n : array_like
-        Total number density, units of length\ :sup:`-d`.
-    sigma12 : array_like
-        :math:`(\sigma_1+\sigma_2)/2`, units of length.
-    d : int, optional
-        Spatial dimension.
-
-    Returns
-    -------
-    ndarray
-        Units of length.
-
-    Examples
-    --------
-    >>> bool(abs(mean_free_path(1.0, 1.0) - 1 / np.sqrt(np.pi)) < 1e-15)
-    True
-    """
-    return 1.0 / (np.sqrt(np.pi) * n * np.asarray(sigma12, dtype=float) ** (d - 1))
-
-
 def critical_wavelength(k_c):
     r"""Critical wavelength :math:`\lambda_c/\ell_H = 2\pi/k_c` (perturbations longer grow).
 
@@ -458,6 +434,5 @@ def max_stable_box(result):
     d = int(result.attrs.get("dimension", 3))
     kc = np.maximum(np.asarray(result["k_perp_c"]), np.asarray(result["k_par_c"]))
     ratio = critical_wavelength(kc)
-    sig2 = np.asarray(result["input_sigma2"])
-    sig12 = 0.5 * (np.asarray(result["input_size_ratio"]) * sig2 + sig2)
+    sig12 = sigma12(np.asarray(result["input_size_ratio"]), np.asarray(result["input_sigma2"]))
     return ratio, ratio * mean_free_path(np.asarray(result["input_n"]), sig12, d)

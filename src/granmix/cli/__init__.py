@@ -29,7 +29,7 @@ _ABORT = tuple({typer.Abort, getattr(_click_exc, "Abort", typer.Abort)})
 
 from .. import __version__
 from ..api import INPUT_NAMES, OUTPUT_META, OUTPUT_NAMES, evaluate
-from ..theory.parameters import INPUT_SPECS, validate_scalar
+from ..inputs import INPUT_SPECS, check_dimension, resolve_restitution, validate_scalar
 
 app = typer.Typer(
     name="granmix",
@@ -49,25 +49,6 @@ def _fail(message: str) -> None:
 
 
 REQUIRED = ("mass_ratio", "size_ratio", "x1")
-
-
-def _restitution(alpha, alpha11, alpha22, alpha12):
-    if alpha is not None and any(a is not None for a in (alpha11, alpha22, alpha12)):
-        _fail("give either --alpha or --alpha11/--alpha22/--alpha12, not both")
-    if alpha is not None:
-        return alpha, alpha, alpha
-    vals = {"alpha11": alpha11, "alpha22": alpha22, "alpha12": alpha12}
-    missing = [k for k, v in vals.items() if v is None]
-    if missing:
-        _fail("missing restitution coefficient(s): " + ", ".join("--" + m for m in missing) + " (or give --alpha)")
-    return alpha11, alpha22, alpha12
-
-
-def _check(name: str, value) -> float:
-    try:
-        return validate_scalar(name, value)
-    except ValueError as exc:
-        _fail(str(exc))
 
 
 def _fmt(v: float) -> str:
@@ -145,16 +126,19 @@ class State:
 
 def state_inputs(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, m2, sigma2, n, T, dimension,
                  cumulants, equipartition) -> State:
-    """Validate the state options (one-line errors naming the parameter and its range)."""
-    a11, a22, a12 = _restitution(alpha, alpha11, alpha22, alpha12)
-    if alpha is not None:
-        _check("alpha", alpha)
-    inputs = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, alpha11=a11, alpha22=a22, alpha12=a12,
-                  m2=m2, sigma2=sigma2, n=n, T=T)
-    for k, v in inputs.items():
-        inputs[k] = _check(k, v)
-    if dimension not in (2, 3):
-        _fail(f"invalid --dimension={dimension}: must be 2 (disks) or 3 (spheres)")
+    """Validate the state options (one-line errors naming the parameter and its range).
+
+    The rules are those of the API (:mod:`granmix.inputs`): ``--alpha`` or all three of
+    ``--alpha11/--alpha22/--alpha12``; the first invalid option (in the order of
+    :data:`granmix.inputs.INPUT_NAMES`) is reported.
+    """
+    try:
+        alphas, names = resolve_restitution(alpha, alpha11, alpha22, alpha12, option_prefix="--")
+        raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
+        inputs = {k: validate_scalar(names.get(k, k), v, spec_name=k) for k, v in raw.items()}
+        check_dimension(dimension)
+    except ValueError as exc:
+        _fail(str(exc))
     return State(inputs, dimension, bool(cumulants), bool(equipartition))
 
 

@@ -89,6 +89,7 @@ def modes_command(
 ):
     """Hydrodynamic modes s(k) of the HCS (GMD06 Sec. V), critical wave numbers, stable box."""
     from ..analyses import stability
+    from ..inputs import mean_free_path, sigma12
     from . import _fail
 
     inputs, dimension = state.inputs, state.dimension
@@ -122,8 +123,7 @@ def modes_command(
     lam_par = float(stability.critical_wavelength(kpar)) if math.isfinite(kpar) else float("nan")
     box_lh, box = (float(v) for v in stability.max_stable_box(r))
     box_sigma2 = box / inputs["sigma2"]
-    sig12 = 0.5 * (inputs["size_ratio"] + 1.0) * inputs["sigma2"]
-    l_h = float(stability.mean_free_path(inputs["n"], sig12, dimension))
+    l_h = float(mean_free_path(inputs["n"], sigma12(inputs["size_ratio"], inputs["sigma2"]), dimension))
     if plot is not None:
         from .. import figures
 

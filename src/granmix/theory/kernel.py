@@ -53,7 +53,8 @@ from ..analyses.stability import (
     longitudinal_matrix_entries,
     transverse_critical_wavenumber,
 )
-from .parameters import cross_section_power, mass_fractions, size_factors
+from ..inputs import INPUT_NAMES, reference_frequency, sigma12, thermal_speed
+from .parameters import mass_fractions, size_factors
 from .transport import (
     dufour_coefficient,
     heat_flux_combination,
@@ -68,7 +69,7 @@ from .transport import (
 )
 
 # Input columns of the kernel, in order.
-INPUTS = ("mass_ratio", "size_ratio", "x1", "alpha11", "alpha22", "alpha12", "m2", "sigma2", "n", "T")
+INPUTS = INPUT_NAMES
 
 # Output columns, in order (status is returned separately as an integer bitmask).
 OUTPUTS = (
@@ -90,7 +91,6 @@ _N_OUT = len(OUTPUTS)
 
 
 _H = 1e-30  # complex step
-_SQRT_PI = math.sqrt(math.pi)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
@@ -406,9 +406,8 @@ def _point(inp, d, cum, equip, out):
     eta_r = shear_viscosity_reduced(x1, g1, g2, zeta, lam11, lam12, lam21, lam22)
     # ---- dimensional coefficients ---------------------------------------------------------
     m1 = mu * m2
-    sig12 = 0.5 * (om * sig2 + sig2)
-    v0 = math.sqrt(2.0 * T * (m1 + m2) / (m1 * m2))
-    nu0 = _SQRT_PI * n * cross_section_power(sig12, d) * v0
+    v0 = thermal_speed(mu, m2, T)
+    nu0 = reference_frequency(n, sigma12(om, sig2), v0, d)
     rho = n * (x1 * m1 + x2 * m2)
     p = n * T
     D = rho * T / (m1 * m2 * nu0) * ds

@@ -10,15 +10,14 @@ is described, in reduced form, by
 
 The functions below give the combinations that appear throughout the theory
 (Garzó, Montanero & Dufty, *Mass and heat fluxes for a binary granular mixture at low
-density*, hereafter GMD06, Sec. II and Appendix A).  All are dimensionless.
+density*, hereafter GMD06, Sec. II and Appendix A).  All are dimensionless.  Validation of
+the inputs and the reduction scales are in :mod:`granmix.inputs`.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
-import numpy as np
 from numba.extending import overload
 
 from .._jit import jitable
@@ -28,14 +27,7 @@ __all__ = [
     "size_factors",
     "dimension_prefactor",
     "cross_section_power",
-    "InputSpec",
-    "INPUT_SPECS",
-    "validate_scalar",
-    "invalid_mask",
-    "SUPPORTED_DIMENSIONS",
 ]
-
-SUPPORTED_DIMENSIONS = (2, 3)
 
 
 @jitable
@@ -180,97 +172,3 @@ def _dimension_prefactor_jit(d):
         return math.pi ** ((d - 2.0) / 2.0) / math.gamma(d / 2.0)
 
     return impl
-
-
-# ----------------------------------------------------------------------------------------
-# input validation
-# ----------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class InputSpec:
-    """Name, valid range and default of one input of :func:`granmix.evaluate`."""
-
-    name: str
-    lower: float
-    upper: float
-    lower_open: bool
-    upper_open: bool
-    default: float | None
-    description: str
-
-    def range_text(self) -> str:
-        lo = "(" if self.lower_open else "["
-        hi = ")" if self.upper_open else "]"
-        upper = "inf" if math.isinf(self.upper) else f"{self.upper:g}"
-        return f"{lo}{self.lower:g}, {upper}{hi}"
-
-    def ok(self, value):
-        """Elementwise: finite and inside the valid range."""
-        v = np.asarray(value, dtype=float)
-        with np.errstate(invalid="ignore"):
-            good = np.isfinite(v)
-            good &= (v > self.lower) if self.lower_open else (v >= self.lower)
-            if not math.isinf(self.upper):
-                good &= (v < self.upper) if self.upper_open else (v <= self.upper)
-        return good
-
-
-INPUT_SPECS: dict[str, InputSpec] = {
-    s.name: s
-    for s in [
-        InputSpec("mass_ratio", 0.0, math.inf, True, True, None, "m1/m2"),
-        InputSpec("size_ratio", 0.0, math.inf, True, True, None, "sigma1/sigma2"),
-        InputSpec("x1", 0.0, 1.0, True, True, None, "mole fraction n1/n"),
-        InputSpec("alpha11", 0.0, 1.0, True, False, None, "restitution 1-1"),
-        InputSpec("alpha22", 0.0, 1.0, True, False, None, "restitution 2-2"),
-        InputSpec("alpha12", 0.0, 1.0, True, False, None, "restitution 1-2"),
-        InputSpec("alpha", 0.0, 1.0, True, False, None, "common restitution coefficient"),
-        InputSpec("m2", 0.0, math.inf, True, True, 1.0, "mass of species 2"),
-        InputSpec("sigma2", 0.0, math.inf, True, True, 1.0, "diameter of species 2"),
-        InputSpec("n", 0.0, math.inf, True, True, 1.0, "total number density"),
-        InputSpec("T", 0.0, math.inf, True, True, 1.0, "temperature (k_B = 1)"),
-    ]
-}
-
-
-def _message(spec: InputSpec, value) -> str:
-    return f"invalid {spec.name}={value!r}: must be a finite number in {spec.range_text()}"
-
-
-def validate_scalar(name: str, value) -> float:
-    """Return ``float(value)`` or raise :class:`ValueError` naming the parameter and range.
-
-    Examples
-    --------
-    >>> validate_scalar("x1", 0.2)
-    0.2
-    >>> validate_scalar("alpha12", 1.5)
-    Traceback (most recent call last):
-    ...
-    ValueError: invalid alpha12=1.5: must be a finite number in (0, 1]
-    """
-    spec = INPUT_SPECS[name]
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(_message(spec, value)) from None
-    if not bool(spec.ok(v)):
-        raise ValueError(_message(spec, value))
-    return v
-
-
-def invalid_mask(name: str, values) -> np.ndarray:
-    """Boolean array, True where ``values`` is outside the valid range of ``name``."""
-    return ~INPUT_SPECS[name].ok(values)
-
-
-def dimension_check(dimension) -> int:
-    """Validate the spatial dimension (2 or 3)."""
-    try:
-        d = int(dimension)
-    except (TypeError, ValueError):
-        d = None
-    if d is None or d != dimension or d not in SUPPORTED_DIMENSIONS:
-        raise ValueError(f"invalid dimension={dimension!r}: must be 2 (disks) or 3 (spheres)")
-    return d
