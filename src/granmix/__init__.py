@@ -12,8 +12,10 @@ the compiled batch driver) → ``analyses`` (``onsager``, ``stability``) → ``a
 ``figures``, ``cli`` (presentation).
 """
 
-from . import status
-from .api import INPUT_NAMES, OUTPUT_NAMES, Approximation, evaluate
+from . import models, status
+from .api import INPUT_NAMES, OUTPUT_NAMES, evaluate
+from .models import MODELS, Approximation
 
-__all__ = ["evaluate", "Approximation", "INPUT_NAMES", "OUTPUT_NAMES", "status", "__version__"]
+__all__ = ["evaluate", "Approximation", "MODELS", "models", "INPUT_NAMES", "OUTPUT_NAMES", "status",
+           "__version__"]
 __version__ = "0.1.0"

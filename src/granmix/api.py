@@ -8,14 +8,13 @@ r"""Labelled, broadcasting evaluation of the whole theory: :func:`evaluate`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 import xarray as xr
 
 from . import inputs
 from . import status as st
-from .inputs import INPUT_SPECS, check_dimension
+from .inputs import INPUT_SPECS
+from .models import Approximation
 from .theory import kernel as _kernel
 
 __all__ = ["evaluate", "Approximation", "OUTPUT_NAMES", "INPUT_NAMES", "OUTPUT_META"]
@@ -68,39 +67,6 @@ OUTPUT_META: dict[str, tuple[str, str, str]] = {
 }
 
 
-@dataclass(frozen=True)
-class Approximation:
-    """Explicit approximation choices (never global state).
-
-    Parameters
-    ----------
-    dimension : int
-        2 (disks) or 3 (spheres).
-    cumulants : bool
-        Keep the fourth cumulants :math:`c_i` of the HCS distributions (the full first-
-        Sonine theory, GMD06's solid curves) or set :math:`c_i = 0` (GMD06 Appendix A).
-    equipartition : bool
-        Force :math:`T_1 = T_2 = T` (:math:`\\gamma = 1`), with the global cooling rate
-        :math:`\\zeta^* = x_1\\zeta_1^* + x_2\\zeta_2^*` (GMD06 Fig. 3, dashed lines).
-    """
-
-    dimension: int = 3
-    cumulants: bool = True
-    equipartition: bool = False
-
-    def __post_init__(self):
-        object.__setattr__(self, "dimension", check_dimension(self.dimension))
-
-    def attrs(self) -> dict:
-        return {
-            "dimension": int(self.dimension),
-            "cumulants": int(bool(self.cumulants)),
-            "equipartition": int(bool(self.equipartition)),
-            "sonine": "first Sonine for mass flux and viscosity, second Sonine for heat flux",
-            "nu0": "sqrt(pi) n sigma12^(d-1) v0, v0 = sqrt(2 T (m1+m2)/(m1 m2))",
-        }
-
-
 def evaluate(
     mass_ratio,
     size_ratio,
@@ -114,9 +80,12 @@ def evaluate(
     sigma2=1.0,
     n=1.0,
     T=1.0,
-    dimension: int = 3,
-    cumulants: bool = True,
-    equipartition: bool = False,
+    model=None,
+    dimension=None,
+    sonine_order=None,
+    hcs_order=None,
+    cumulants=None,
+    equipartition=None,
     errors: str = "flag",
 ) -> xr.Dataset:
     r"""Temperature ratio, cooling rate and every Navier–Stokes transport coefficient.
@@ -140,12 +109,21 @@ def evaluate(
     m2, sigma2, n, T : array_like, optional
         Mass and diameter of species 2, total number density and temperature (units with
         :math:`k_B = 1`, any consistent system; default 1) for the dimensional outputs.
-    dimension : {3, 2}
-        Spheres or disks.
-    cumulants : bool
-        Include the HCS cumulants :math:`c_i` (default) or use Maxwellian reference states.
-    equipartition : bool
-        Force :math:`\gamma = 1` (see :class:`Approximation`).
+    model : Approximation or str, optional
+        The approximation (:class:`granmix.models.Approximation`) or the name of a preset of
+        :data:`granmix.models.MODELS` (``"GMD06"``, ``"GMD06-Maxwellian"``).  Default: the
+        GMD06 scheme with the cumulant HCS, ``d = 3``.  Recorded in the result's ``attrs``.
+    dimension : {3, 2}, optional
+        Spheres (default) or disks.
+    sonine_order : None, optional
+        ``None``: the GMD06 scheme (first Sonine for mass flux and viscosity, second for
+        heat); other orders are not implemented yet.
+    hcs_order : {1, 0}, optional
+        ``1`` (default): HCS cumulants :math:`c_i` to first order; ``0``: Maxwellian HCS.
+    cumulants : bool, optional
+        Alias of ``hcs_order``: ``True`` = 1, ``False`` = 0 (strictly a bool).
+    equipartition : bool, optional
+        Force :math:`\gamma = 1` (default ``False``).
     errors : {"flag", "raise"}
         Error policy for invalid inputs, the same for scalars and arrays.  ``"flag"``
         (default): invalid points get NaN outputs and status ``invalid_input``, the rest is
@@ -174,7 +152,8 @@ def evaluate(
     >>> [str(s) for s in r["status_text"].values]
     ['ok', 'ok']
     """
-    approx = Approximation(dimension, bool(cumulants), bool(equipartition))
+    approx = Approximation.resolve(model, dimension=dimension, sonine_order=sonine_order, hcs_order=hcs_order,
+                                   cumulants=cumulants, equipartition=equipartition)
     alphas, names = inputs.resolve_restitution(alpha, alpha11, alpha22, alpha12)
     raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
     batch = inputs.prepare(raw, names, errors)
@@ -193,7 +172,7 @@ def evaluate(
     for k, name in enumerate(_kernel.OUTPUTS):
         long_name, units, ref = OUTPUT_META[name]
         data_vars[name] = (dims, out[:, k].reshape(shape), {"long_name": long_name, "units": units,
-                                                           "reference": ref})
+                                                           "reference": ref, "model": approx.name})
     for name in INPUT_NAMES:
         arr = batch.arrays[name]
         data_vars["input_" + name] = (dims, arr, {"long_name": f"input {name}",

@@ -349,7 +349,7 @@ def dispersion_data(result, k, *, name="modes", title=None) -> FigureData:
         vlines.append((kpar, rf"$k_\parallel^c={kpar:.4g}$", dict(color="C3", ls=":", lw=1.2)))
     if math.isfinite(kperp) and kperp > 0:
         vlines.append((kperp, rf"$k_\perp^c={kperp:.4g}$", dict(color="k", ls=":", lw=1.2)))
-    meta = {"inputs": inp, "dimension": int(result.attrs.get("dimension", 3)),
+    meta = {"inputs": inp, "model": result.attrs.get("model"), "dimension": int(result.attrs.get("dimension", 3)),
             "cumulants": bool(result.attrs.get("cumulants", 1)), "status": str(result["status_text"].values),
             "zeta_star": zeta, "eta_star": float(result["eta_star"]), "k_par_c": kpar, "k_perp_c": kperp,
             "complex_pair_from_k": complex_from,

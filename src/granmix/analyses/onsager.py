@@ -294,12 +294,12 @@ def phenomenological_coefficients(result):
 
     from ..api import evaluate
     from ..inputs import INPUT_NAMES, relabelled
+    from ..models import Approximation
 
-    d = int(result.attrs.get("dimension", 3))
+    model = Approximation.from_attrs(result.attrs)
+    d = model.dimension
     inp = {k: np.asarray(result["input_" + k]) for k in INPUT_NAMES}
-    opts = dict(dimension=d, cumulants=bool(result.attrs.get("cumulants", 1)),
-                equipartition=bool(result.attrs.get("equipartition", 0)))
-    swapped = evaluate(**relabelled(inp), **opts)
+    swapped = evaluate(**relabelled(inp), model=model)
     m2, n, T, x1 = inp["m2"], inp["n"], inp["T"], inp["x1"]
     m1 = inp["mass_ratio"] * m2
     rho1, rho2 = n * x1 * m1, n * (1 - x1) * m2

@@ -29,7 +29,8 @@ _ABORT = tuple({typer.Abort, getattr(_click_exc, "Abort", typer.Abort)})
 
 from .. import __version__
 from ..api import INPUT_NAMES, OUTPUT_META, OUTPUT_NAMES, evaluate
-from ..inputs import INPUT_SPECS, check_dimension, resolve_restitution, validate_scalar
+from ..inputs import INPUT_SPECS, resolve_restitution, validate_scalar
+from ..models import MODELS, Approximation
 
 app = typer.Typer(
     name="granmix",
@@ -85,10 +86,19 @@ def _state_parameters():
         params.append(P(name, P.KEYWORD_ONLY, annotation=annotation,
                         default=typer.Option(default, flag, metavar="FLOAT", help=help_)))
     params += [
-        P("dimension", P.KEYWORD_ONLY, annotation=int,
-          default=typer.Option(3, "--dimension", "-d", help="3 (spheres) or 2 (disks)")),
-        P("cumulants", P.KEYWORD_ONLY, annotation=bool,
-          default=typer.Option(True, "--cumulants/--no-cumulants", help="include the HCS cumulants c_i")),
+        P("model", P.KEYWORD_ONLY, annotation=Optional[str],
+          default=typer.Option(None, "--model", metavar="NAME",
+                               help="named approximation: " + ", ".join(MODELS) + " (default GMD06)")),
+        P("dimension", P.KEYWORD_ONLY, annotation=Optional[int],
+          default=typer.Option(None, "--dimension", "-d", help="3 (spheres, default) or 2 (disks)")),
+        P("hcs_order", P.KEYWORD_ONLY, annotation=Optional[int],
+          default=typer.Option(None, "--hcs-order", help="HCS: 1 = cumulants c_i (default), 0 = Maxwellian")),
+        P("sonine_order", P.KEYWORD_ONLY, annotation=Optional[int],
+          default=typer.Option(None, "--sonine-order",
+                               help="Chapman-Enskog truncation (default: the GMD06 scheme)")),
+        P("cumulants", P.KEYWORD_ONLY, annotation=Optional[bool],
+          default=typer.Option(None, "--cumulants/--no-cumulants",
+                               help="alias of --hcs-order 1/0 (include the HCS cumulants c_i)")),
         P("equipartition", P.KEYWORD_ONLY, annotation=bool,
           default=typer.Option(False, "--equipartition", help="force T1 = T2 (gamma = 1)")),
     ]
@@ -100,16 +110,19 @@ class State:
     """A validated state point and approximation, as given on the command line."""
 
     inputs: dict
-    dimension: int
-    cumulants: bool
-    equipartition: bool
+    model: Approximation
+
+    @property
+    def dimension(self) -> int:
+        return self.model.dimension
 
     def evaluate(self):
-        return evaluate(**self.inputs, dimension=self.dimension, cumulants=self.cumulants,
-                        equipartition=self.equipartition)
+        return evaluate(**self.inputs, model=self.model, errors="raise")
 
     def approximation(self) -> dict:
-        return {"dimension": self.dimension, "cumulants": self.cumulants, "equipartition": self.equipartition}
+        m = self.model
+        return {"model": m.name, "dimension": m.dimension, "sonine_order": m.attrs()["sonine_order"],
+                "hcs_order": m.hcs_order, "cumulants": m.cumulants, "equipartition": m.equipartition}
 
     def payload(self, result, **fields) -> dict:
         """JSON header of a command's output: inputs, approximation, status; then ``fields``."""
@@ -120,26 +133,26 @@ class State:
         i = self.inputs
         return (f"granmix {__version__}: mu={i['mass_ratio']:g} omega={i['size_ratio']:g} x1={i['x1']:g} "
                 f"alpha11={i['alpha11']:g} alpha22={i['alpha22']:g} alpha12={i['alpha12']:g}  "
-                f"(d={self.dimension}, {'with' if self.cumulants else 'without'} cumulants"
-                f"{', equipartition' if self.equipartition else ''})")
+                f"({self.model.name})")
 
 
-def state_inputs(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, m2, sigma2, n, T, dimension,
-                 cumulants, equipartition) -> State:
+def state_inputs(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, m2, sigma2, n, T, model, dimension,
+                 hcs_order, sonine_order, cumulants, equipartition) -> State:
     """Validate the state options (one-line errors naming the parameter and its range).
 
-    The rules are those of the API (:mod:`granmix.inputs`): ``--alpha`` or all three of
-    ``--alpha11/--alpha22/--alpha12``; the first invalid option (in the order of
-    :data:`granmix.inputs.INPUT_NAMES`) is reported.
+    The rules are those of the API (:mod:`granmix.inputs`, :mod:`granmix.models`): ``--alpha``
+    or all three of ``--alpha11/--alpha22/--alpha12``; the first invalid option (in the order
+    of :data:`granmix.inputs.INPUT_NAMES`) is reported.
     """
     try:
         alphas, names = resolve_restitution(alpha, alpha11, alpha22, alpha12, option_prefix="--")
         raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
         inputs = {k: validate_scalar(names.get(k, k), v, spec_name=k) for k, v in raw.items()}
-        check_dimension(dimension)
+        approx = Approximation.resolve(model, dimension=dimension, hcs_order=hcs_order, sonine_order=sonine_order,
+                                       cumulants=cumulants, equipartition=equipartition or None)
     except ValueError as exc:
         _fail(str(exc))
-    return State(inputs, dimension, bool(cumulants), bool(equipartition))
+    return State(inputs, approx)
 
 
 def with_state_options(fn):
