@@ -15,56 +15,15 @@ from . import inputs
 from . import status as st
 from .inputs import INPUT_SPECS
 from .models import Approximation
-from .theory import kernel as _kernel
+from . import kernel as _kernel
 
 __all__ = ["evaluate", "Approximation", "OUTPUT_NAMES", "INPUT_NAMES", "OUTPUT_META"]
 
 INPUT_NAMES = inputs.INPUT_NAMES
 OUTPUT_NAMES = ("status",) + _kernel.OUTPUTS
 
-_U_D = "sqrt(T/m2) / sigma2^(d-1)"
-_U_DP = "sqrt(T/m2) / (n sigma2^(d-1))"
-OUTPUT_META: dict[str, tuple[str, str, str]] = {
-    # name: (long name, units, reference)
-    "gamma": ("temperature ratio T1/T2", "1", "GMD06 (A2)"),
-    "gamma1": ("T1/T", "1", "GMD06 (2.11a)"),
-    "gamma2": ("T2/T", "1", "GMD06 (2.11a)"),
-    "zeta_star": ("reduced cooling rate zeta/nu0", "1", "GMD06 (A2), nu0 below (2.8)"),
-    "nu_star": ("reduced mass-flux collision frequency", "1", "GMD06 (A4)"),
-    "c1": ("fourth cumulant of species 1 (c = 2 a2)", "1", "docs/theory.md"),
-    "c2": ("fourth cumulant of species 2 (c = 2 a2)", "1", "docs/theory.md"),
-    "D_star": ("reduced mutual diffusion coefficient", "1", "GMD06 (2.8)-(2.9)"),
-    "Dp_star": ("reduced pressure diffusion coefficient", "1", "GMD06 (2.8), (2.10)"),
-    "Dprime_star": ("reduced thermal diffusion coefficient", "1", "GMD06 (2.8), (2.11)"),
-    "Dpp_star": ("reduced Dufour-like coefficient nu0 T D''/(n v0^2)", "1", "GMD06 (5.12)"),
-    "L_star": ("reduced coefficient nu0 L / v0^2", "1", "GMD06 (5.12)"),
-    "lambda_star": ("reduced coefficient nu0 lambda/(n v0^2)", "1", "GMD06 (5.12)"),
-    "eta_star": ("reduced shear viscosity nu0 eta/(rho v0^2)", "1", "GMD06 (5.11)"),
-    "kappa_T": ("Dufour coefficient (thermal-diffusion factor)", "1", "GMD06 (2.19)"),
-    "Lp_star": ("reduced L_p = -(2/(d+2)) (m1+m2) nu0 L_p / T", "1", "GMD06 Fig. 6 (erratum E4)"),
-    "D": ("mutual diffusion coefficient", _U_D, "GMD06 (2.1), (2.8)"),
-    "Dp": ("pressure diffusion coefficient", _U_DP, "GMD06 (2.1), (2.8)"),
-    "Dprime": ("thermal diffusion coefficient", _U_DP, "GMD06 (2.1), (2.8)"),
-    "Dpp": ("heat-flux coefficient of grad x1 (q = -T^2 D'' grad x1 - ...)",
-            "1 / (sqrt(m2 T) sigma2^(d-1))", "GMD06 (2.2), (2.12)"),
-    "L": ("heat-flux coefficient of grad p", _U_DP, "GMD06 (2.2), (2.13)"),
-    "lambda": ("heat-flux coefficient of grad T", _U_D, "GMD06 (2.2), (2.14)"),
-    "eta": ("shear viscosity", "sqrt(m2 T) / sigma2^(d-1)", "GMD06 (A22)-(A26)"),
-    "kappa": ("thermal conductivity", _U_D, "GMD06 (2.18)"),
-    "L_p": ("heat-flow coefficient of grad p", _U_DP, "GMD06 (2.20)"),
-    "kappa_bar": ("kappa + n L_p: coefficient of grad T when J_q is written with grad T, grad n, j1",
-                  _U_D, "GMD06 (2.21)-(2.22)"),
-    "P": ("Onsager violation P (first Sonine)", "1", "GMD06 (4.13)"),
-    "Q": ("Onsager violation Q", "1", "GMD06 (4.14)"),
-    "R": ("Onsager violation R (first Sonine; corrected (4.15), erratum E7)", "1", "GMD06 (4.15)"),
-    "P_full": ("violation of L_1q = L_q1 with the second-Sonine D''", "1", "GMD06 (4.10)"),
-    "R_full": ("violation of C_p' = 0 with the second-Sonine heat flux, 2(m1+m2)nu0 C_p'/((d+2)T)",
-               "1", "GMD06 (4.9), (4.12)"),
-    "k_perp_c": ("critical wave number of the shear modes (units 1/l_H)", "1", "GMD06 (5.25)"),
-    "k_par_c": ("largest wave number of a growing longitudinal mode (units 1/l_H)", "1", "GMD06 Sec. V"),
-    "dzeta_dx1": ("(d zeta*/d x1) at constant p, T", "1", "implicit differentiation of (A2)"),
-    "dgamma_dx1": ("(d gamma/d x1) at constant p, T", "1", "implicit differentiation of (A2)"),
-}
+OUTPUT_META = _kernel.OUTPUT_META
+"""``name -> (long name, units, reference)`` of every output."""
 
 
 def evaluate(
@@ -162,8 +121,7 @@ def evaluate(
     npts = columns[0].shape[0]
     out = np.empty((npts, len(_kernel.OUTPUTS)), dtype=float)
     code = np.empty(npts, dtype=np.int64)
-    _kernel.evaluate_batch(columns, np.ascontiguousarray(batch.valid).reshape(-1), float(approx.dimension),
-                           approx.cumulants, approx.equipartition, out, code)
+    _kernel.evaluate_batch(columns, np.ascontiguousarray(batch.valid).reshape(-1), *approx.kernel_args(), out, code)
 
     data_vars = {}
     code_arr = code.reshape(shape)

@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -45,6 +46,7 @@ __all__ = [
     "UNIT_INPUTS",
     "InputSpec",
     "INPUT_SPECS",
+    "Units",
     "ERROR_POLICIES",
     "SUPPORTED_DIMENSIONS",
     "NU0_DEFINITION",
@@ -81,6 +83,16 @@ SUPPORTED_DIMENSIONS = (2, 3)
 
 NU0_DEFINITION = "nu0 = sqrt(pi) n sigma12^(d-1) v0, v0 = sqrt(2 T (m1+m2)/(m1 m2)), sigma12 = (sigma1+sigma2)/2"
 """The reference collision frequency of every reduced (starred) quantity, in words."""
+
+
+class Units(NamedTuple):
+    """The units of the dimensional outputs: mass and diameter of species 2, number density and
+    temperature (:math:`k_B = 1`, any consistent system)."""
+
+    m2: float
+    sigma2: float
+    n: float
+    T: float
 
 
 # ----------------------------------------------------------------------------------------
@@ -511,7 +523,8 @@ def thermal_speed(mass_ratio, m2, T):
     >>> float(thermal_speed(1.0, 1.0, 1.0))
     2.0
     """
-    return np.sqrt(2.0 * T * (1.0 + mass_ratio) / (mass_ratio * m2))
+    # sqrt(T)/sqrt(m2): finite whenever v0 is (no overflow of T/m2)
+    return np.sqrt(2.0 * (1.0 + mass_ratio) / mass_ratio) * (np.sqrt(T) / np.sqrt(m2))
 
 
 @jitable

@@ -60,7 +60,7 @@ _KEYWORDS = ("dimension", "sonine_order", "hcs_order", "cumulants", "equipartiti
 
 @dataclass(frozen=True)
 class Approximation:
-    """One approximation of the theory (see the module docstring).
+    r"""One approximation of the theory (see the module docstring).
 
     Parameters
     ----------
@@ -71,7 +71,7 @@ class Approximation:
     hcs_order : {1, 0}
         ``1``: HCS cumulants to first order; ``0``: Maxwellian HCS.
     equipartition : bool
-        Force :math:`\\gamma = 1`.
+        Force :math:`\gamma = 1`.
 
     Raises
     ------

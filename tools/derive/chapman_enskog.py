@@ -665,53 +665,54 @@ def compare_cumulants(mix: Mixture, gamma) -> dict:
 
 
 def compare_assembly(mix: Mixture, sol=None) -> dict:
-    """granmix.theory.transport assembly functions fed with this derivation's inputs (ν's, τ's,
-    ζ*, D*, ...) vs this derivation's own projected equations (with c ≠ 0): isolates
-    heat_flux_sources (Y), heat_flux_matrix (Λ), heat_flux_solve + heat_flux_combination,
-    the D*, D_p*, D'* formulas and shear_viscosity_reduced."""
+    """granmix's GMD06 transport stages (``granmix.theory.kernel``: ``mass_flux_stage``,
+    ``heat_flux_stage``, ``viscosity_stage``) fed with this derivation's HCS state and
+    collision frequencies (ν's, τ's, λ's, ζ*, D* …), run uncompiled, vs this derivation's own
+    projected equations (with c ≠ 0): isolates the sources Y, the block solve X, the
+    combinations (2.12)–(2.14), the D*, D_p*, D'* formulas and the shear viscosity; the 6x6
+    matrix Λ through ``granmix.theory.transport.heat_flux_matrix``."""
     import numpy as np
+    from granmix.theory import kernel as TK
     from granmix.theory import transport as TR
+    from granmix.theory.parameters import mixture
+    from granmix.theory.records import CollisionFrequencies, HCSState, MassFlux
 
     sol = mix.solve() if sol is None else sol
     red = sol["reduced"]
     f = lambda v: float(v)  # noqa: E731
-    x1, g1, g2 = f(mix.x1), f(sol["gamma1"]), f(sol["gamma2"])
-    c1_, c2_ = f(sol["c1"]), f(sol["c2"])
-    dg1, dg2, dc1, dc2 = f(sol["dgamma1"]), f(sol["dgamma2"]), f(sol["dc1"]), f(sol["dc2"])
-    x2 = 1 - x1
-    dx1g1sq_c1 = g1 * g1 * c1_ + x1 * (2 * g1 * dg1 * c1_ + g1 * g1 * dc1)
-    dx2g2sq_c2 = -g2 * g2 * c2_ + x2 * (2 * g2 * dg2 * c2_ + g2 * g2 * dc2)
+    dd = float(mix.dim)
+    m = mixture(f(mix.mu), f(mix.omega), f(mix.x1), f(mix.a11), f(mix.a22), f(mix.a12), dd)
     z, dz = f(red["zeta_star"]), f(red["dzeta_star"])
+    h = HCSState(f(sol["gamma"]), f(sol["gamma1"]), f(sol["gamma2"]), z, f(sol["c1"]), f(sol["c2"]),
+                 f(sol["dgamma_dx1"]), f(sol["dgamma1"]), f(sol["dgamma2"]), dz, f(sol["dc1"]), f(sol["dc2"]))
+    col = CollisionFrequencies(*(f(red[k]) for k in ("nu_star", "nu11", "nu12", "nu21", "nu22", "tau12", "tau21",
+                                                     "lambda11", "lambda12", "lambda21", "lambda22")))
     Ds, Dps, Dprs = f(red["D_star"]), f(red["Dp_star"]), f(red["Dprime_star"])
-    nus = [f(red[k]) for k in ("nu11", "nu12", "nu21", "nu22")]
     out = {}
-    # Y = heat_flux_sources
-    Y = TR.heat_flux_sources(x1, g1, g2, z, f(red["tau12"]), f(red["tau21"]), Ds, Dps, Dprs,
-                             dg1, dg2, c1_, c2_, dx1g1sq_c1, dx2g2sq_c2)
+    # mass flux stage: D*, D_p*, D'* from the derivation's nu*, zeta*, gamma_i and derivatives
+    mf, _ = TK.mass_flux_stage(m, h, col)
+    out["mass_flux_stage (Dp_star)"] = rel(red["Dp_star"], mf.Dp_star)
+    out["mass_flux_stage (Dprime_star)"] = rel(red["Dprime_star"], mf.Dprime_star)
+    out["mass_flux_stage (D_star)"] = rel(red["D_star"], mf.D_star)
+    # heat flux stage, fed with the derivation's mass-flux coefficients (isolates the heat stage)
+    hf, _ = TK.heat_flux_stage(m, h, col, MassFlux(col.nu_star, Ds, Dps, Dprs), dd)
+    Y = (hf.y1, hf.y2, hf.y3, hf.y4, hf.y5, hf.y6)
     scaleY = max(abs(f(v)) for v in red["Y"])
-    out["heat_flux_sources (Y)"] = max(abs(f(red["Y"][r]) - Y[r]) / scaleY for r in range(6))
-    # Lambda = heat_flux_matrix
-    Lam = TR.heat_flux_matrix(*nus, z, dz)
-    mine = np.array([[f(red["Lam"][r, c]) for c in range(6)] for r in range(6)])
-    out["heat_flux_matrix (Lambda)"] = float(np.max(np.abs(mine - Lam)) / np.max(np.abs(mine)))
-    # X = heat_flux_solve(Y)
-    X = TR.heat_flux_solve(*nus, z, dz, *[f(v) for v in red["Y"]])[:6]
+    out["heat_flux_stage: sources (Y)"] = max(abs(f(red["Y"][r]) - Y[r]) / scaleY for r in range(6))
+    X = (hf.d1, hf.d2, hf.l1, hf.l2, hf.lam1, hf.lam2)
     scaleX = max(abs(f(v)) for v in red["X"])
-    out["heat_flux_solve (X)"] = max(abs(f(red["X"][r]) - X[r]) / scaleX for r in range(6))
-    # D'', L, lambda = heat_flux_combination
-    mu12, mu21 = f(mix.mu / (1 + mix.mu)), f(1 / (1 + mix.mu))
+    out["heat_flux_stage: solve (X)"] = max(abs(f(red["X"][r]) - X[r]) / scaleX for r in range(6))
     pre = {"Dpp": f(mix.n / ((mix.m1 + mix.m2) * mix.nu0)), "L": f(mix.T / ((mix.m1 + mix.m2) * mix.nu0)),
            "lambda": f(mix.n * mix.T / ((mix.m1 + mix.m2) * mix.nu0))}
-    for nm, (i, j), km in (("Dpp", (0, 1), Ds), ("L", (2, 3), Dps), ("lambda", (4, 5), Dprs)):
-        K = TR.heat_flux_combination(x1, g1, g2, mu12, mu21, f(red["X"][i]), f(red["X"][j]), km, int(mix.dim))
-        out[f"heat_flux_combination ({nm})"] = rel(sol[nm], K * pre[nm])
-    nu = f(red["nu_star"])
-    out["pressure_diffusion_reduced"] = rel(red["Dp_star"], TR.pressure_diffusion_reduced(x1, g1, f(mix.mu), z, nu))
-    out["thermal_diffusion_reduced"] = rel(red["Dprime_star"], TR.thermal_diffusion_reduced(z, nu, Dps))
-    out["mutual_diffusion_reduced"] = rel(red["D_star"], TR.mutual_diffusion_reduced(g1 + x1 * dg1, dz, z, nu, Dps))
-    eta_r = TR.shear_viscosity_reduced(x1, g1, g2, z, f(red["lambda11"]), f(red["lambda12"]),
-                                       f(red["lambda21"]), f(red["lambda22"]))
-    out["shear_viscosity_reduced"] = rel(sol["eta"], eta_r * f(mix.n * mix.T / mix.nu0))
+    for nm, K in (("Dpp", hf.Dpp_k), ("L", hf.L_k), ("lambda", hf.lambda_k)):
+        out[f"heat_flux_stage: combination ({nm})"] = rel(sol[nm], K * pre[nm])
+    # Lambda = heat_flux_matrix (the NumPy form of the matrix the stage solves by blocks)
+    Lam = TR.heat_flux_matrix(col.nu11, col.nu12, col.nu21, col.nu22, z, dz)
+    mine = np.array([[f(red["Lam"][r, c]) for c in range(6)] for r in range(6)])
+    out["heat_flux_matrix (Lambda)"] = float(np.max(np.abs(mine - Lam)) / np.max(np.abs(mine)))
+    # viscosity stage
+    vi, _ = TK.viscosity_stage(m, h, col)
+    out["viscosity_stage (eta)"] = rel(sol["eta"], vi.eta_k * f(mix.n * mix.T / mix.nu0))
     return out
 
 

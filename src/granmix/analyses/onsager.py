@@ -20,6 +20,8 @@ __all__ = [
     "pressure_coefficient_cp",
     "pressure_coefficient_cp_prime",
     "onsager_dufour_violation",
+    "onsager_dufour_violation_reduced",
+    "pressure_violation_reduced",
     "phenomenological_coefficients",
 ]
 
@@ -143,6 +145,90 @@ def onsager_r_printed(mass_ratio, gamma1, gamma2, q):
     -1.5
     """
     return (1.0 + mass_ratio) / mass_ratio * (gamma1 - mass_ratio * gamma2) * q
+
+
+@jitable
+def onsager_dufour_violation_reduced(mass_ratio, x1, D_star, Dprime_star, Dpp_k, d):
+    r"""Violation :math:`P_{\rm full}` of :math:`L_{1q} = L_{q1}` with the full :math:`D''`, in reduced form.
+
+    GMD06 (4.10) measured as in :func:`onsager_dufour_violation`,
+    :math:`P_{\rm full} = \frac{2}{d+2}\frac{m_2\nu_0}{n}[D'' - D''_{\rm Onsager}]`, written
+    with the reduced coefficients only (so that it does not depend on the unit system):
+
+    .. math::
+
+        P_{\rm full} = \frac{2}{d+2}\Big[\mu_{21}D''_k - \frac{d+2}{2}\frac{1-\mu}{\mu}D^*
+        - \frac{x_1\mu + x_2}{x_1x_2\mu}D'^*\Big].
+
+    With the first-Sonine :math:`D''_k = \frac{d+2}{2}(\gamma_1/\mu_{12} - \gamma_2/\mu_{21})D^*`
+    and :math:`D'^* = -\zeta^*D_p^*/(2\nu^*)` it is :math:`P` of Eq. (4.13).
+
+    Parameters
+    ----------
+    mass_ratio, x1 : array_like
+        :math:`m_1/m_2` and the mole fraction, dimensionless.
+    D_star, Dprime_star : array_like
+        :math:`D^*`, :math:`D'^*` (GMD06 (2.8)), dimensionless.
+    Dpp_k : array_like
+        Bracket of (2.12), :math:`D'' = nD''_k/((m_1+m_2)\nu_0)`, dimensionless.
+    d : int or float
+        Spatial dimension.
+
+    Returns
+    -------
+    ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> onsager_dufour_violation_reduced(1.0, 0.5, 0.75, 0.0, 0.0, 3)
+    0.0
+    """
+    mu = mass_ratio
+    x2 = 1.0 - x1
+    return 2.0 / (d + 2.0) * (Dpp_k / (1.0 + mu) - 0.5 * (d + 2.0) * (1.0 - mu) / mu * D_star
+                              - (x1 * mu + x2) / (x1 * x2 * mu) * Dprime_star)
+
+
+@jitable
+def pressure_violation_reduced(mass_ratio, x1, q, L_k, Dpp_k, d):
+    r"""Violation :math:`R_{\rm full}` of :math:`C_p' = 0` with the full heat flux, in reduced form.
+
+    :math:`R_{\rm full} = \frac{2}{d+2}\frac{(m_1+m_2)\nu_0}{T}C_p'` with :math:`C_p'` of GMD06
+    (4.9) (erratum E6), written with the reduced coefficients only:
+
+    .. math::
+
+        R_{\rm full} = \frac{2}{d+2}\Big[L_k - \frac{d+2}{2}\frac{1-\mu^2}{\mu}Q
+        - \frac{x_1x_2(1-\mu)}{x_1\mu + x_2}D''_k\Big],\qquad Q = \nu_0C_p .
+
+    With the first-Sonine :math:`L_k, D''_k` it is :math:`R` (:func:`onsager_r`).
+
+    Parameters
+    ----------
+    mass_ratio, x1 : array_like
+        :math:`m_1/m_2` and the mole fraction, dimensionless.
+    q : array_like
+        :math:`Q` (:func:`onsager_q`), dimensionless.
+    L_k, Dpp_k : array_like
+        Brackets of (2.13), (2.12), dimensionless.
+    d : int or float
+        Spatial dimension.
+
+    Returns
+    -------
+    ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> pressure_violation_reduced(1.0, 0.5, 0.0, 0.5, 0.0, 3)
+    0.2
+    """
+    mu = mass_ratio
+    x2 = 1.0 - x1
+    return 2.0 / (d + 2.0) * (L_k - 0.5 * (d + 2.0) * (1.0 - mu * mu) / mu * q
+                              - x1 * x2 * (1.0 - mu) / (x1 * mu + x2) * Dpp_k)
 
 
 @jitable

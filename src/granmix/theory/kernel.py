@@ -1,18 +1,30 @@
-"""Compiled batch kernel: HCS solve + every transport coefficient, one state point at a time.
+r"""The compiled stages of the theory: HCS → collision frequencies → mass flux → heat flux →
+viscosity → reduced and dimensional coefficients, one state point at a time.
 
-The kernel only *orchestrates*: each formula lives in its physics module
-(:mod:`granmix.theory.hcs`, :mod:`granmix.theory.collision`, :mod:`granmix.theory.transport`,
-:mod:`granmix.analyses.onsager`) as a small jitable function.  What is here is the control flow
-that cannot be branch-free: bracketing and Brent's method for the temperature ratio,
-complex-step implicit differentiation for the :math:`x_1`-derivatives, and status flags.
+Each stage is a small function of records (:mod:`granmix.theory.records`) that the batch
+kernel (:mod:`granmix.kernel`) chains; every formula lives in its physics module
+(:mod:`granmix.theory.hcs`, :mod:`~granmix.theory.collision`, :mod:`~granmix.theory.transport`).
+What is here is the control flow that cannot be branch-free (bracketing and Brent's method for
+the temperature ratio, complex-step implicit differentiation for the :math:`x_1`-derivatives)
+and the status flags.  The stages are ``jitable``: compiled when called from the kernel, plain
+Python when called from Python (for inspection, benchmarks and the derivation tool).
 
-Derivatives at constant :math:`p, T` (needed by :math:`D^*` and the heat flux) are exact to
-rounding: with :math:`F(\\gamma, x_1) = \\zeta_1^* - \\zeta_2^*` (cumulants solved inside),
-:math:`d\\gamma/dx_1 = -F_{x_1}/F_\\gamma`, the partial derivatives taken by the complex
-step :math:`\\partial_z F = \\mathrm{Im}\\,F(z + ih)/h` with :math:`h = 10^{-30}` (no
-subtractive cancellation, error :math:`O(h^2)`).  One more complex evaluation along the
-direction :math:`(1, d\\gamma/dx_1)` then gives the total derivatives of
-:math:`\\zeta^*, \\gamma_1, \\gamma_2, x_1\\gamma_1, c_1, c_2`.
+Stage contract (``d`` float dimension, ``sonine`` int code with 0 = the GMD06 scheme,
+``hcs_order`` int, ``equipartition`` bool -- explicit arguments, never globals):
+
+* :func:`hcs_stage` ``(mixture, d, hcs_order, equipartition) -> (HCSState, status)``;
+* :func:`transport_stage` ``(mixture, hcs, d, sonine) -> (Transport, status)``,
+  for the GMD06 scheme :func:`gmd06_transport` = :func:`collision_stage` →
+  :func:`mass_flux_stage` → :func:`heat_flux_stage` → :func:`viscosity_stage`;
+* :func:`reduced_stage` ``(mixture, hcs, transport, d) -> (Reduced, status)``;
+* :func:`dimensional_stage` ``(mixture, units, transport, reduced, d) -> Dimensional``.
+
+Derivatives at constant :math:`p, T` are exact to rounding: with :math:`F(\gamma, x_1) =
+\zeta_1^* - \zeta_2^*` (cumulants solved inside), :math:`d\gamma/dx_1 = -F_{x_1}/F_\gamma`,
+the partial derivatives taken by the complex step :math:`\partial_z F = \mathrm{Im}\,F(z +
+ih)/h` with :math:`h = 10^{-30}` (no subtractive cancellation, error :math:`O(h^2)`); the
+total derivatives of :math:`\zeta^*, \gamma_1, \gamma_2, c_1, c_2` follow as
+:math:`dq/dx_1 = q_x + q_\gamma\,d\gamma/dx_1` from the same two complex evaluations.
 """
 
 from __future__ import annotations
@@ -20,9 +32,9 @@ from __future__ import annotations
 import math
 
 import numba
-import numpy as np
 
 from .. import status as st
+from .._jit import jitable, stage
 from .collision import (
     heat_frequency_cross,
     heat_frequency_self,
@@ -39,61 +51,60 @@ from .hcs import (
     temperature_ratio_condition,
     theta_parameters,
 )
-from ..analyses.onsager import (
-    onsager_dufour_violation,
-    onsager_p,
-    onsager_q,
-    onsager_r,
-    pressure_coefficient_cp,
-    pressure_coefficient_cp_prime,
+from .records import (
+    CollisionFrequencies,
+    Dimensional,
+    GMD06Details,
+    HCSState,
+    HeatFlux,
+    MassFlux,
+    Reduced,
+    Transport,
+    Viscosity,
 )
-from ..analyses.stability import (
-    characteristic_coefficients,
-    hurwitz_margins,
-    longitudinal_matrix_entries,
-    transverse_critical_wavenumber,
-)
-from ..inputs import INPUT_NAMES, reference_frequency, sigma12, thermal_speed
-from .parameters import mass_fractions, size_factors
 from .transport import (
-    dufour_coefficient,
+    coefficient_units,
+    dufour_coefficient_reduced,
+    heat_coefficient_star,
     heat_flux_combination,
     heat_flux_solve,
     heat_flux_sources,
     mutual_diffusion_reduced,
     pressure_diffusion_reduced,
-    pressure_heat_coefficient,
+    pressure_heat_coefficient_reduced,
     shear_viscosity_reduced,
-    thermal_conductivity,
+    shear_viscosity_star,
+    thermal_conductivity_reduced,
     thermal_diffusion_reduced,
 )
 
-# Input columns of the kernel, in order.
-INPUTS = INPUT_NAMES
-
-# Output columns, in order (status is returned separately as an integer bitmask).
-OUTPUTS = (
-    "gamma", "gamma1", "gamma2", "zeta_star", "nu_star", "c1", "c2",
-    "D_star", "Dp_star", "Dprime_star", "Dpp_star", "L_star", "lambda_star", "eta_star",
-    "kappa_T", "Lp_star",
-    "D", "Dp", "Dprime", "Dpp", "L", "lambda", "eta", "kappa", "L_p", "kappa_bar",
-    "P", "Q", "R", "P_full", "R_full",
-    "k_perp_c", "k_par_c",
-    "dzeta_dx1", "dgamma_dx1",
-)
-_N_OUT = len(OUTPUTS)
-# column of each output (module-level ints are compile-time constants for numba)
-(O_gamma, O_gamma1, O_gamma2, O_zeta_star, O_nu_star, O_c1, O_c2, O_D_star, O_Dp_star,
-    O_Dprime_star, O_Dpp_star, O_L_star, O_lambda_star, O_eta_star, O_kappa_T, O_Lp_star, O_D,
-    O_Dp, O_Dprime, O_Dpp, O_L, O_lambda, O_eta, O_kappa, O_L_p, O_kappa_bar, O_P, O_Q, O_R,
-    O_P_full, O_R_full, O_k_perp_c, O_k_par_c, O_dzeta_dx1, O_dgamma_dx1
-) = range(len(OUTPUTS))
-
+__all__ = [
+    "hcs_stage",
+    "hcs_state",
+    "collision_stage",
+    "mass_flux_stage",
+    "heat_flux_stage",
+    "viscosity_stage",
+    "gmd06_transport",
+    "transport_stage",
+    "reduced_stage",
+    "dimensional_stage",
+]
 
 _H = 1e-30  # complex step
+_NAN = math.nan
+
+# ---------------------------------------------------------------------------------------
+# HCS: temperature ratio (bracketing + Brent in s = ln gamma)
+# ---------------------------------------------------------------------------------------
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+@jitable
+def _prm(m, d):
+    return (m.mass_ratio, m.s11, m.s22, m.mu12, m.mu21, m.alpha11, m.alpha22, m.alpha12, d)
+
+
+@jitable
 def _hcs_values(gamma, x1, prm, cum):
     """(zeta1, zeta2, gamma1, gamma2, c1, c2, cumulant det) at (possibly complex) gamma, x1."""
     mu, s11, s22, mu12, mu21, a11, a22, a12, d = prm
@@ -216,130 +227,27 @@ def _solve_log_gamma(s0, step, x1, prm, cum):
     return math.nan, False
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _hurwitz(k, ent):
-    a3, a2, a1, a0 = characteristic_coefficients(k, *ent)
-    return hurwitz_margins(a3, a2, a1, a0)
+# ---------------------------------------------------------------------------------------
+# stages
+# ---------------------------------------------------------------------------------------
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _stable(k, ent):
-    """True iff every longitudinal mode decays at wave number k (Routh-Hurwitz)."""
-    h1, h2, h3, h4 = _hurwitz(k, ent)
-    return h1 > 0.0 and h2 > 0.0 and h3 > 0.0 and h4 > 0.0
+@jitable
+def hcs_state(m, gamma, d, hcs_order, equipartition):
+    r"""The :class:`HCSState` at a given temperature ratio (complex-step derivatives).
 
-
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _hurwitz_component(k, ent, j):
-    h = _hurwitz(k, ent)
-    return h[j]
-
-
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _longitudinal_critical_k(ent, k_scale):
-    """Largest k with a growing longitudinal mode; (k, ok). ok = False: unstable at large k.
-
-    After checking stability far above the shear threshold, scan down (x0.7 per step) to the
-    first unstable wave number; the Routh-Hurwitz quantity that is negative there is followed
-    to its zero by the Illinois method (bracketing), and the result is confirmed with the
-    full stability test, falling back to bisection on it.
+    ``gamma`` is the root of :math:`\zeta_1^* = \zeta_2^*` (or 1 with ``equipartition``);
+    with ``equipartition`` the cooling rate is :math:`x_1\zeta_1^* + x_2\zeta_2^*` and
+    :math:`d\gamma/dx_1 = 0`.  ``hcs_order`` 0: Maxwellian HCS, 1: cumulants to first order.
     """
-    k_top = 2.0 * max(k_scale, 0.05)
-    for _ in range(6):  # stable well above the scale (otherwise: breakdown at large k)
-        if _stable(k_top, ent) and _stable(4.0 * k_top, ent) and _stable(16.0 * k_top, ent):
-            break
-        k_top *= 16.0
-    else:
-        return math.nan, False
-    k_hi = k_top
-    k_lo = k_top
-    found = False
-    for _ in range(200):  # scan down to the last unstable wave number
-        k_lo *= 0.7
-        if not _stable(k_lo, ent):
-            found = True
-            break
-        k_hi = k_lo
-        if k_lo < 1e-10:
-            break
-    if not found:
-        return 0.0, True
-    h = _hurwitz(k_lo, ent)
-    j = 3
-    for i in (3, 2, 1, 0):  # a0 (real mode crossing), H3 (complex pair), H2, a3
-        if h[i] <= 0.0:
-            j = i
-            break
-    a, b = k_lo, k_hi
-    fa = h[j]
-    fb = _hurwitz_component(b, ent, j)
-    side = 0
-    for _ in range(100):
-        if b - a <= 1e-12 * b or fb <= 0.0:
-            break
-        c = (a * fb - b * fa) / (fb - fa)
-        if not (a < c < b):
-            c = 0.5 * (a + b)
-        fc = _hurwitz_component(c, ent, j)
-        if fc > 0.0:
-            b = c
-            fb = fc
-            if side == 1:
-                fa *= 0.5
-            side = 1
-        else:
-            a = c
-            fa = fc
-            if side == -1:
-                fb *= 0.5
-            side = -1
-    if _stable(b, ent) and not _stable(a, ent):
-        return b, True
-    for _ in range(200):  # fallback: bisection on the stability test itself
-        if k_hi - k_lo <= 1e-12 * k_hi:
-            break
-        mid = 0.5 * (k_lo + k_hi)
-        if _stable(mid, ent):
-            k_hi = mid
-        else:
-            k_lo = mid
-    return k_hi, True
-
-
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _point(inp, d, cum, equip, out):
-    """Evaluate one state point; fill ``out`` and return the status bitmask."""
-    mu, om, x1, a11, a22, a12, m2, sig2, n, T = (
-        inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], inp[6], inp[7], inp[8], inp[9]
-    )
-    status = 0
-    x2 = 1.0 - x1
-    mu12, mu21 = mass_fractions(mu)
-    s11, s22 = size_factors(om, d)
-    prm = (mu, s11, s22, mu12, mu21, a11, a22, a12, d)
-    # elastic collisions: the HCS is equilibrium (gamma = 1, zeta* = 0, c_i = 0) exactly
-    elastic = a11 == 1.0 and a22 == 1.0 and a12 == 1.0
-    # ---- temperature ratio ---------------------------------------------------------------
-    if equip or elastic:
-        gamma = 1.0
-    else:
-        s, ok = _solve_log_gamma(0.0, 0.25, x1, prm, False)
-        if ok and cum:
-            s, ok = _solve_log_gamma(s, 0.02, x1, prm, True)
-        if not ok or not math.isfinite(s):
-            for k in range(_N_OUT):
-                out[k] = math.nan
-            return st.GAMMA_UNSOLVED
-        gamma = math.exp(s)
-    # ---- HCS values and exact x1-derivatives (complex step + implicit differentiation) -----
+    cum = hcs_order >= 1
+    prm = _prm(m, d)
+    x1 = m.x1
+    x2 = m.x2
     bx = _hcs_values(gamma, complex(x1, _H), prm, cum)  # partial derivatives along x1
     z1 = bx[0].real
     z2 = bx[1].real
-    g1 = bx[2].real
-    g2 = bx[3].real
-    c1 = bx[4].real
-    c2 = bx[5].real
-    if equip:
+    if equipartition:
         dgamma = 0.0
         zeta = x1 * z1 + x2 * z2
         dzeta = (z1 - z2) + (x1 * bx[0].imag + x2 * bx[1].imag) / _H
@@ -356,149 +264,195 @@ def _point(inp, d, cum, equip, out):
         dg2 = (bx[3].imag + dgamma * bg[3].imag) / _H
         dc1 = (bx[4].imag + dgamma * bg[4].imag) / _H
         dc2 = (bx[5].imag + dgamma * bg[5].imag) / _H
+    return HCSState(gamma, bx[2].real, bx[3].real, zeta, bx[4].real, bx[5].real, dgamma, dg1, dg2, dzeta,
+                    dc1, dc2)
+
+
+@jitable
+def hcs_stage(m, d, hcs_order, equipartition):
+    r"""Stage 1, the homogeneous cooling state: ``(HCSState, status)``.
+
+    Solves :math:`\zeta_1^* = \zeta_2^*` for :math:`\gamma` (Maxwellian root first, then
+    with the cumulants solved at each trial :math:`\gamma`), unless ``equipartition`` or all
+    :math:`\alpha_{ij} = 1` (the elastic HCS is equilibrium exactly: :math:`\gamma = 1`,
+    :math:`\zeta^* = 0`).  Flags ``gamma_unsolved`` (all fields NaN) and
+    ``distribution_negative``.
+    """
+    status = 0
+    prm = _prm(m, d)
+    cum = hcs_order >= 1
+    elastic = m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0
+    if equipartition or elastic:
+        gamma = 1.0
+    else:
+        s, ok = _solve_log_gamma(0.0, 0.25, m.x1, prm, False)
+        if ok and cum:
+            s, ok = _solve_log_gamma(s, 0.02, m.x1, prm, True)
+        if not ok or not math.isfinite(s):
+            return HCSState(_NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN), \
+                st.GAMMA_UNSOLVED
+        gamma = math.exp(s)
+    h = hcs_state(m, gamma, d, hcs_order, equipartition)
     if elastic:  # remove the O(1e-17) round-off of the cooling rate and its derivative
-        zeta = 0.0
-        dzeta = 0.0
-    dx1g1 = g1 + x1 * dg1
-    dx1g1sq_c1 = g1 * g1 * c1 + x1 * (2.0 * g1 * dg1 * c1 + g1 * g1 * dc1)
-    dx2g2sq_c2 = -g2 * g2 * c2 + x2 * (2.0 * g2 * dg2 * c2 + g2 * g2 * dc2)
+        h = HCSState(h.gamma, h.gamma1, h.gamma2, 0.0, h.c1, h.c2, h.dgamma, h.dgamma1, h.dgamma2, 0.0,
+                     h.dc1, h.dc2)
     if cum:
         ylow = -16.0 / (d * (d + 2.0))
         yhigh = 8.0 / (d + 2.0)
-        if c1 < ylow or c1 > yhigh or c2 < ylow or c2 > yhigh:
+        if h.c1 < ylow or h.c1 > yhigh or h.c2 < ylow or h.c2 > yhigh:
             status |= st.DISTRIBUTION_NEGATIVE
-    t1, t2 = theta_parameters(g1, g2, mu12, mu21)
-    # ---- mass flux (first Sonine) ---------------------------------------------------------
-    nu = mass_collision_frequency(x1, mu12, mu21, a12, t1, t2, c1, c2, d)
-    den_p = nu - 1.5 * zeta + zeta * zeta / (2.0 * nu)
-    den_d = nu - 0.5 * zeta
-    if den_p <= 0.0 or den_d <= 0.0:
+    return h, status
+
+
+@stage
+def collision_stage(m, h, d):
+    """Stage 2 (GMD06 scheme): the reduced collision frequencies, :class:`CollisionFrequencies`."""
+    x1 = m.x1
+    x2 = m.x2
+    mu12 = m.mu12
+    mu21 = m.mu21
+    a11 = m.alpha11
+    a22 = m.alpha22
+    a12 = m.alpha12
+    c1 = h.c1
+    c2 = h.c2
+    t1, t2 = theta_parameters(h.gamma1, h.gamma2, mu12, mu21)
+    return CollisionFrequencies(
+        mass_collision_frequency(x1, mu12, mu21, a12, t1, t2, c1, c2, d),
+        heat_frequency_self(x1, x2, m.s11, t1, t2, a11, a12, mu21, c1, c2, d),
+        heat_frequency_cross(x2, mu12, mu21, a12, t1, t2, c1, d),
+        heat_frequency_cross(x1, mu21, mu12, a12, t2, t1, c2, d),
+        heat_frequency_self(x2, x1, m.s22, t2, t1, a22, a12, mu12, c2, c1, d),
+        heat_mass_coupling(x1, x2, m.s11, mu12, mu21, a11, a12, t1, t2, c1, c2, d),
+        heat_mass_coupling(x2, x1, m.s22, mu21, mu12, a22, a12, t2, t1, c2, c1, d),
+        viscosity_frequency_self(x1, x2, m.s11, t1, t2, a11, a12, mu21, c1, c2, d),
+        viscosity_frequency_cross(x2, mu12, mu21, a12, t1, t2, c1, d),
+        viscosity_frequency_cross(x1, mu21, mu12, a12, t2, t1, c2, d),
+        viscosity_frequency_self(x2, x1, m.s22, t2, t1, a22, a12, mu12, c2, c1, d),
+    )
+
+
+@stage
+def mass_flux_stage(m, h, col):
+    """Stage 3 (GMD06 scheme): first-Sonine mass flux, ``(MassFlux, status)``; flags
+    ``diffusion_singular``."""
+    nu = col.nu_star
+    zeta = h.zeta
+    status = 0
+    if nu - 1.5 * zeta + zeta * zeta / (2.0 * nu) <= 0.0 or nu - 0.5 * zeta <= 0.0:
         status |= st.DIFFUSION_SINGULAR
-    dps = pressure_diffusion_reduced(x1, g1, mu, zeta, nu)
+    dps = pressure_diffusion_reduced(m.x1, h.gamma1, m.mass_ratio, zeta, nu)
     dprs = thermal_diffusion_reduced(zeta, nu, dps)
-    ds = mutual_diffusion_reduced(dx1g1, dzeta, zeta, nu, dps)
-    # ---- heat flux (second Sonine) --------------------------------------------------------
-    nu11 = heat_frequency_self(x1, x2, s11, t1, t2, a11, a12, mu21, c1, c2, d)
-    nu22 = heat_frequency_self(x2, x1, s22, t2, t1, a22, a12, mu12, c2, c1, d)
-    nu12 = heat_frequency_cross(x2, mu12, mu21, a12, t1, t2, c1, d)
-    nu21 = heat_frequency_cross(x1, mu21, mu12, a12, t2, t1, c2, d)
-    tau12 = heat_mass_coupling(x1, x2, s11, mu12, mu21, a11, a12, t1, t2, c1, c2, d)
-    tau21 = heat_mass_coupling(x2, x1, s22, mu21, mu12, a22, a12, t2, t1, c2, c1, d)
-    y1, y2, y3, y4, y5, y6 = heat_flux_sources(
-        x1, g1, g2, zeta, tau12, tau21, ds, dps, dprs, dg1, dg2, c1, c2, dx1g1sq_c1, dx2g2sq_c2
-    )
-    dd1, dd2, l1, l2, la1, la2, delta_a, delta_b = heat_flux_solve(
-        nu11, nu12, nu21, nu22, zeta, dzeta, y1, y2, y3, y4, y5, y6
-    )
-    if delta_a <= 0.0 or delta_b <= 0.0 or (nu11 - 1.5 * zeta) <= 0.0 or (nu22 - 1.5 * zeta) <= 0.0:
+    ds = mutual_diffusion_reduced(h.gamma1 + m.x1 * h.dgamma1, h.dzeta, zeta, nu, dps)
+    return MassFlux(nu, ds, dps, dprs), status
+
+
+@stage
+def heat_flux_stage(m, h, col, mf, d):
+    """Stage 4 (GMD06 scheme): second-Sonine heat flux, ``(HeatFlux, status)``; flags
+    ``heat_singular``."""
+    x1 = m.x1
+    x2 = m.x2
+    g1 = h.gamma1
+    g2 = h.gamma2
+    c1 = h.c1
+    c2 = h.c2
+    zeta = h.zeta
+    dx1g1sq_c1 = g1 * g1 * c1 + x1 * (2.0 * g1 * h.dgamma1 * c1 + g1 * g1 * h.dc1)
+    dx2g2sq_c2 = -g2 * g2 * c2 + x2 * (2.0 * g2 * h.dgamma2 * c2 + g2 * g2 * h.dc2)
+    y1, y2, y3, y4, y5, y6 = heat_flux_sources(x1, g1, g2, zeta, col.tau12, col.tau21, mf.D_star, mf.Dp_star,
+                                               mf.Dprime_star, h.dgamma1, h.dgamma2, c1, c2, dx1g1sq_c1,
+                                               dx2g2sq_c2)
+    dd1, dd2, l1, l2, la1, la2, delta_a, delta_b = heat_flux_solve(col.nu11, col.nu12, col.nu21, col.nu22, zeta,
+                                                                   h.dzeta, y1, y2, y3, y4, y5, y6)
+    status = 0
+    if delta_a <= 0.0 or delta_b <= 0.0 or (col.nu11 - 1.5 * zeta) <= 0.0 or (col.nu22 - 1.5 * zeta) <= 0.0:
         status |= st.HEAT_SINGULAR
-    k_dpp = heat_flux_combination(x1, g1, g2, mu12, mu21, dd1, dd2, ds, d)
-    k_l = heat_flux_combination(x1, g1, g2, mu12, mu21, l1, l2, dps, d)
-    k_lam = heat_flux_combination(x1, g1, g2, mu12, mu21, la1, la2, dprs, d)
-    # ---- shear viscosity ------------------------------------------------------------------
-    lam11 = viscosity_frequency_self(x1, x2, s11, t1, t2, a11, a12, mu21, c1, c2, d)
-    lam22 = viscosity_frequency_self(x2, x1, s22, t2, t1, a22, a12, mu12, c2, c1, d)
-    lam12 = viscosity_frequency_cross(x2, mu12, mu21, a12, t1, t2, c1, d)
-    lam21 = viscosity_frequency_cross(x1, mu21, mu12, a12, t2, t1, c2, d)
-    den_eta = zeta * zeta - 2.0 * zeta * (lam11 + lam22) + 4.0 * (lam11 * lam22 - lam12 * lam21)
-    if den_eta <= 0.0 or (lam11 - 0.5 * zeta) <= 0.0 or (lam22 - 0.5 * zeta) <= 0.0:
+    mu12 = m.mu12
+    mu21 = m.mu21
+    return HeatFlux(y1, y2, y3, y4, y5, y6, dd1, dd2, l1, l2, la1, la2, delta_a, delta_b,
+                    heat_flux_combination(x1, g1, g2, mu12, mu21, dd1, dd2, mf.D_star, d),
+                    heat_flux_combination(x1, g1, g2, mu12, mu21, l1, l2, mf.Dp_star, d),
+                    heat_flux_combination(x1, g1, g2, mu12, mu21, la1, la2, mf.Dprime_star, d)), status
+
+
+@stage
+def viscosity_stage(m, h, col):
+    """Stage 5 (GMD06 scheme): first-Sonine shear viscosity, ``(Viscosity, status)``; flags
+    ``viscosity_singular``."""
+    zeta = h.zeta
+    lam11 = col.lam11
+    lam22 = col.lam22
+    den = zeta * zeta - 2.0 * zeta * (lam11 + lam22) + 4.0 * (lam11 * lam22 - col.lam12 * col.lam21)
+    status = 0
+    if den <= 0.0 or (lam11 - 0.5 * zeta) <= 0.0 or (lam22 - 0.5 * zeta) <= 0.0:
         status |= st.VISCOSITY_SINGULAR
-    eta_r = shear_viscosity_reduced(x1, g1, g2, zeta, lam11, lam12, lam21, lam22)
-    # ---- dimensional coefficients ---------------------------------------------------------
-    m1 = mu * m2
-    v0 = thermal_speed(mu, m2, T)
-    nu0 = reference_frequency(n, sigma12(om, sig2), v0, d)
-    rho = n * (x1 * m1 + x2 * m2)
-    p = n * T
-    D = rho * T / (m1 * m2 * nu0) * ds
-    Dp = n * T / (rho * nu0) * dps
-    Dpr = n * T / (rho * nu0) * dprs
-    Dpp = n / ((m1 + m2) * nu0) * k_dpp
-    L = T / ((m1 + m2) * nu0) * k_l
-    lam = n * T / ((m1 + m2) * nu0) * k_lam
-    eta = n * T / nu0 * eta_r
-    kappa = thermal_conductivity(lam, Dpp, Dpr, D, rho, T, m1, m2, p)
-    kT = dufour_coefficient(Dpp, D, n, rho, T, m1, m2, d)
-    Lp = pressure_heat_coefficient(L, Dpp, Dp, D, rho, T, n, m1, m2)
-    if D <= 0.0:
-        status |= st.D_NONPOSITIVE
-    if kappa <= 0.0:
-        status |= st.KAPPA_NONPOSITIVE
-    if lam <= 0.0:
-        status |= st.LAMBDA_NONPOSITIVE
-    if eta <= 0.0:
-        status |= st.ETA_NONPOSITIVE
-    # ---- reduced forms (GMD06 (5.11)-(5.12); L_p* of Fig. 6 with nu0 in the denominator) ---
-    half_m = 0.5 * mu12 * mu21
-    out[O_gamma] = gamma
-    out[O_gamma1] = g1
-    out[O_gamma2] = g2
-    out[O_zeta_star] = zeta
-    out[O_nu_star] = nu
-    out[O_c1] = c1
-    out[O_c2] = c2
-    out[O_D_star] = ds
-    out[O_Dp_star] = dps
-    out[O_Dprime_star] = dprs
-    out[O_Dpp_star] = half_m * k_dpp
-    out[O_L_star] = half_m * k_l
-    out[O_lambda_star] = half_m * k_lam
-    out[O_eta_star] = eta * nu0 / (rho * v0 * v0)
-    out[O_kappa_T] = kT
-    out[O_Lp_star] = -2.0 / (d + 2.0) * (m1 + m2) * nu0 * Lp / T
-    out[O_D] = D
-    out[O_Dp] = Dp
-    out[O_Dprime] = Dpr
-    out[O_Dpp] = Dpp
-    out[O_L] = L
-    out[O_lambda] = lam
-    out[O_eta] = eta
-    out[O_kappa] = kappa
-    out[O_L_p] = Lp
-    out[O_kappa_bar] = kappa + n * Lp
-    out[O_P] = onsager_p(x1, mu, g1, g2, zeta, nu, ds, dps, d)
-    out[O_Q] = onsager_q(x1, mu, ds, dps)
-    out[O_R] = onsager_r(mu, g1, g2, out[O_Q])
-    # second-Sonine (full heat flux) Onsager measures: (4.10) and (4.12)
-    out[O_P_full] = onsager_dufour_violation(Dpp, D, Dpr, rho, n, T, m1, m2, x1, nu0, d)
-    cp = pressure_coefficient_cp(Dp, D, rho, p, m1, m2, x1, n)
-    out[O_R_full] = 2.0 / (d + 2.0) * (m1 + m2) * nu0 / T * pressure_coefficient_cp_prime(
-        L, Dpp, cp, T, p, rho, m1, m2, x1, n, d)
-    # ---- linear stability of the HCS ------------------------------------------------------
-    if zeta > 0.0:
-        k_perp = transverse_critical_wavenumber(zeta, out[O_eta_star])
-        ent = longitudinal_matrix_entries(x1, mu, zeta, dzeta, ds, dprs, dps, out[O_Dpp_star], out[O_L_star], out[O_lambda_star], out[O_eta_star], d)
-        k_par, ok = _longitudinal_critical_k(ent, k_perp)
-        if not ok:
-            status |= st.STABILITY_UNBOUNDED
-    else:
-        k_perp = 0.0
-        k_par = 0.0
-    out[O_k_perp_c] = k_perp
-    out[O_k_par_c] = k_par
-    out[O_dzeta_dx1] = dzeta
-    out[O_dgamma_dx1] = dgamma
-    for k in range(_N_OUT):
-        if not math.isfinite(out[k]):
-            status |= st.NONFINITE
-            break
-    return status
+    eta = shear_viscosity_reduced(m.x1, h.gamma1, h.gamma2, zeta, lam11, col.lam12, col.lam21, lam22)
+    return Viscosity(eta, den), status
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def evaluate_batch(columns, valid, d, cum, equip, out, status):
-    """Evaluate every point whose ``valid`` flag is set.
+@jitable
+def gmd06_transport(m, h, d):
+    """The GMD06 scheme (stages 2-5): ``(GMD06Details, Transport, status)``."""
+    col = collision_stage(m, h, d)
+    mf, s_mass = mass_flux_stage(m, h, col)
+    hf, s_heat = heat_flux_stage(m, h, col, mf, d)
+    vi, s_visc = viscosity_stage(m, h, col)
+    t = Transport(mf.nu_star, mf.D_star, mf.Dp_star, mf.Dprime_star, hf.Dpp_k, hf.L_k, hf.lambda_k, vi.eta_k)
+    return GMD06Details(col, mf, hf, vi), t, s_mass | s_heat | s_visc
 
-    ``columns`` is a tuple of the 10 input arrays (1-D, length N, in the order of
-    :data:`INPUTS`); ``out`` has shape (N, len(OUTPUTS)).
+
+@jitable
+def transport_stage(m, h, d, sonine):
+    """The Chapman–Enskog solution: ``(Transport, status)``.
+
+    ``sonine`` is the kernel code of :attr:`granmix.models.Approximation.sonine_order`:
+    0 = the GMD06 scheme (:func:`gmd06_transport`).  A solver of Sonine order ``N`` plugs in
+    here: it must return a :class:`Transport` (and the ``*_singular`` status flags) computed
+    from the mixture, the :class:`HCSState` and ``d`` only.
     """
-    inp = np.empty(10)
-    for i in range(valid.shape[0]):
-        if not valid[i]:
-            for k in range(_N_OUT):
-                out[i, k] = math.nan
-            status[i] = st.INVALID_INPUT
-            continue
-        for k in range(10):
-            inp[k] = columns[k][i]
-        status[i] = _point(inp, d, cum, equip, out[i])
+    details, t, status = gmd06_transport(m, h, d)
+    return t, status
+
+
+@jitable
+def reduced_stage(m, h, t, d):
+    """Derived coefficients in reduced form, ``(Reduced, status)`` (no units involved).
+
+    Flags ``D_nonpositive``, ``kappa_nonpositive``, ``lambda_nonpositive``,
+    ``eta_nonpositive`` (the unit factors are positive).
+    """
+    mu12 = m.mu12
+    mu21 = m.mu21
+    kappa_k = thermal_conductivity_reduced(t.lambda_k, t.Dpp_k, t.Dprime_star, t.D_star)
+    lp_k = pressure_heat_coefficient_reduced(t.L_k, t.Dpp_k, t.Dp_star, t.D_star)
+    status = 0
+    if t.D_star <= 0.0:
+        status |= st.D_NONPOSITIVE
+    if kappa_k <= 0.0:
+        status |= st.KAPPA_NONPOSITIVE
+    if t.lambda_k <= 0.0:
+        status |= st.LAMBDA_NONPOSITIVE
+    if t.eta_k <= 0.0:
+        status |= st.ETA_NONPOSITIVE
+    return Reduced(
+        heat_coefficient_star(mu12, mu21, t.Dpp_k),
+        heat_coefficient_star(mu12, mu21, t.L_k),
+        heat_coefficient_star(mu12, mu21, t.lambda_k),
+        shear_viscosity_star(m.mass_ratio, m.x1, t.eta_k),
+        kappa_k,
+        dufour_coefficient_reduced(m.mass_ratio, m.x1, t.Dpp_k, t.D_star, d),
+        lp_k,
+        -2.0 / (d + 2.0) * lp_k,
+        kappa_k + lp_k,
+    ), status
+
+
+@jitable
+def dimensional_stage(m, u, t, r, d):
+    """Dimensional coefficients, :class:`Dimensional`: unit factor times reduced coefficient
+    (:func:`granmix.theory.transport.coefficient_units`)."""
+    f = coefficient_units(m.mass_ratio, m.size_ratio, m.x1, u.m2, u.sigma2, u.n, u.T, d)
+    return Dimensional(f.D * t.D_star, f.Dp * t.Dp_star, f.Dp * t.Dprime_star, f.Dpp * t.Dpp_k, f.L * t.L_k,
+                       f.lam * t.lambda_k, f.eta * t.eta_k, f.lam * r.kappa_k, f.L * r.Lp_k,
+                       f.lam * r.kappa_bar_k)

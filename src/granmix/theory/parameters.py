@@ -17,12 +17,15 @@ the inputs and the reduction scales are in :mod:`granmix.inputs`.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 from numba.extending import overload
 
 from .._jit import jitable
 
 __all__ = [
+    "Mixture",
+    "mixture",
     "mass_fractions",
     "size_factors",
     "dimension_prefactor",
@@ -172,3 +175,61 @@ def _dimension_prefactor_jit(d):
         return math.pi ** ((d - 2.0) / 2.0) / math.gamma(d / 2.0)
 
     return impl
+
+
+class Mixture(NamedTuple):
+    """The reduced mechanical parameters of one mixture, with the combinations used everywhere.
+
+    All fields are dimensionless (floats, or arrays from Python); build it with
+    :func:`mixture`.
+    """
+
+    mass_ratio: float
+    r""":math:`\mu = m_1/m_2`."""
+    size_ratio: float
+    r""":math:`\omega = \sigma_1/\sigma_2`."""
+    x1: float
+    """Mole fraction :math:`x_1 = n_1/n`."""
+    x2: float
+    """:math:`x_2 = 1 - x_1`."""
+    mu12: float
+    r""":math:`\mu_{12} = m_1/(m_1+m_2)`."""
+    mu21: float
+    r""":math:`\mu_{21} = m_2/(m_1+m_2)`."""
+    s11: float
+    r""":math:`(\sigma_1/\sigma_{12})^{d-1}`."""
+    s22: float
+    r""":math:`(\sigma_2/\sigma_{12})^{d-1}`."""
+    alpha11: float
+    alpha22: float
+    alpha12: float
+
+
+@jitable
+def mixture(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, d):
+    r"""The :class:`Mixture` record of a state (mass fractions and size factors included).
+
+    Parameters
+    ----------
+    mass_ratio, size_ratio : array_like
+        :math:`m_1/m_2` and :math:`\sigma_1/\sigma_2`, dimensionless, > 0.
+    x1 : array_like
+        Mole fraction of species 1, dimensionless, in (0, 1).
+    alpha11, alpha22, alpha12 : array_like
+        Restitution coefficients, dimensionless, in (0, 1].
+    d : int or float
+        Spatial dimension.
+
+    Returns
+    -------
+    Mixture
+
+    Examples
+    --------
+    >>> m = mixture(4.0, 1.0, 0.2, 0.9, 0.9, 0.9, 3)
+    >>> round(m.mu12, 12), m.x2, m.s11
+    (0.8, 0.8, 1.0)
+    """
+    mu12, mu21 = mass_fractions(mass_ratio)
+    s11, s22 = size_factors(size_ratio, d)
+    return Mixture(mass_ratio, size_ratio, x1, 1.0 - x1, mu12, mu21, s11, s22, alpha11, alpha22, alpha12)

@@ -18,9 +18,12 @@ branch-free formula (see :mod:`granmix._jit`).
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from .._jit import jitable
+from ..inputs import areal_density, sigma12, thermal_speed
 
 __all__ = [
     "pressure_diffusion_reduced",
@@ -31,9 +34,13 @@ __all__ = [
     "heat_flux_sources",
     "heat_flux_combination",
     "shear_viscosity_reduced",
-    "thermal_conductivity",
-    "dufour_coefficient",
-    "pressure_heat_coefficient",
+    "heat_coefficient_star",
+    "shear_viscosity_star",
+    "thermal_conductivity_reduced",
+    "pressure_heat_coefficient_reduced",
+    "dufour_coefficient_reduced",
+    "CoefficientUnits",
+    "coefficient_units",
 ]
 
 
@@ -404,56 +411,157 @@ def shear_viscosity_reduced(x1, gamma1, gamma2, zeta, lam11, lam12, lam21, lam22
     return x1 * gamma1 * gamma1 * eta1 + x2 * gamma2 * gamma2 * eta2
 
 
-# --- heat flow J_q = q - (d+2)/2 T sum_i j_i/m_i --------------------------------------------
+# --- derived coefficients, in reduced form (no units involved) ----------------------------
 
 
 @jitable
-def thermal_conductivity(lam, dpp, dprime, diff, rho, T, m1, m2, p):
-    r"""Thermal conductivity :math:`\kappa` (GMD06 Eq. (2.18)).
+def heat_coefficient_star(mu12, mu21, K):
+    r"""Reduced heat-flux coefficient of the stability analysis (GMD06 Eq. (5.12)).
+
+    .. math::
+
+        D''^* = \frac{\nu_0 T D''}{n v_0^2},\quad L^* = \frac{\nu_0 L}{v_0^2},\quad
+        \lambda^* = \frac{\nu_0\lambda}{n v_0^2}\quad = \frac{\mu_{12}\mu_{21}}{2}K
+
+    with :math:`K` the matching bracket of (2.12)–(2.14) (:func:`heat_flux_combination`),
+    since :math:`T/((m_1+m_2)v_0^2) = \mu_{12}\mu_{21}/2`.
+
+    Parameters
+    ----------
+    mu12, mu21 : array_like
+        Mass fractions, dimensionless.
+    K : array_like
+        :math:`D''_k`, :math:`L_k` or :math:`\lambda_k`, dimensionless.
+
+    Returns
+    -------
+    ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> heat_coefficient_star(0.5, 0.5, 8.0)
+    1.0
+    """
+    return 0.5 * mu12 * mu21 * K
+
+
+@jitable
+def shear_viscosity_star(mass_ratio, x1, eta_k):
+    r"""Reduced shear viscosity of the stability analysis, :math:`\eta^* = \nu_0\eta/(\rho v_0^2)`
+    (GMD06 Eq. (5.11)).
+
+    .. math::
+
+        \eta^* = \frac{\mu_{12}}{2(x_1\mu + x_2)}\,\eta_k,\qquad \eta_k = \frac{\eta\nu_0}{nT}
+
+    since :math:`nT/(\rho v_0^2) = m_1m_2/(2\bar m(m_1+m_2))`, :math:`\bar m = \rho/n`.
+
+    Parameters
+    ----------
+    mass_ratio, x1 : array_like
+        :math:`m_1/m_2` and the mole fraction, dimensionless.
+    eta_k : array_like
+        :math:`\eta\nu_0/(nT)` (:func:`shear_viscosity_reduced`), dimensionless.
+
+    Returns
+    -------
+    ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> shear_viscosity_star(1.0, 0.5, 0.625)   # elastic equal spheres: 5/32
+    0.15625
+    """
+    return eta_k * mass_ratio / (2.0 * (1.0 + mass_ratio) * (x1 * mass_ratio + 1.0 - x1))
+
+
+@jitable
+def thermal_conductivity_reduced(lambda_k, Dpp_k, Dprime_star, D_star):
+    r"""Thermal conductivity in the units of :math:`\lambda` (GMD06 Eq. (2.18), reduced).
 
     .. math::
 
         \kappa = \lambda - \frac{\rho^2T^2}{m_1m_2p}\frac{D''D'}{D}
+        \quad\Longleftrightarrow\quad
+        \kappa_k = \lambda_k - \frac{D''_k D'^*}{D^*},\qquad
+        \kappa = \frac{nT}{(m_1+m_2)\nu_0}\kappa_k .
 
     The coefficient of :math:`-\nabla T` in the heat flow :math:`\mathbf{J}_q` at zero
     diffusion flux.
 
     Parameters
     ----------
-    lam, dpp, dprime, diff : array_like
-        Dimensional :math:`\lambda`, :math:`D''`, :math:`D'`, :math:`D`.
-    rho, T, m1, m2, p : array_like
-        Mass density, temperature, masses, pressure (consistent units, :math:`k_B = 1`).
+    lambda_k, Dpp_k : array_like
+        Brackets of GMD06 (2.14), (2.12), dimensionless.
+    Dprime_star, D_star : array_like
+        :math:`D'^*`, :math:`D^*` (2.8), dimensionless.
 
     Returns
     -------
     ndarray
-        :math:`\kappa`, units of :math:`\lambda`.
+        Dimensionless.
 
     Examples
     --------
-    >>> thermal_conductivity(2.0, 1.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0)
-    2.0
+    >>> thermal_conductivity_reduced(2.0, 1.0, 0.5, 0.25)
+    0.0
     """
-    return lam - rho * rho * T * T / (m1 * m2 * p) * dpp * dprime / diff
+    return lambda_k - Dpp_k * Dprime_star / D_star
 
 
 @jitable
-def dufour_coefficient(dpp, diff, n, rho, T, m1, m2, d):
+def pressure_heat_coefficient_reduced(L_k, Dpp_k, Dp_star, D_star):
+    r"""Coefficient :math:`L_p` of :math:`-\nabla p` in the heat flow, in the units of :math:`L`
+    (GMD06 Eq. (2.20), reduced).
+
+    .. math::
+
+        L_p = L - \frac{\rho^2T}{n^2m_1m_2}\frac{D''D_p}{D}
+        \quad\Longleftrightarrow\quad
+        L_{p,k} = L_k - \frac{D''_k D_p^*}{D^*},\qquad L_p = \frac{T}{(m_1+m_2)\nu_0}L_{p,k};
+
+    :math:`L_p^*` of GMD06 Fig. 6 is :math:`-\frac{2}{d+2}L_{p,k}` (erratum E4).  Zero for
+    elastic collisions.
+
+    Parameters
+    ----------
+    L_k, Dpp_k : array_like
+        Brackets of GMD06 (2.13), (2.12), dimensionless.
+    Dp_star, D_star : array_like
+        :math:`D_p^*`, :math:`D^*`, dimensionless.
+
+    Returns
+    -------
+    ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> pressure_heat_coefficient_reduced(1.0, 2.0, 0.25, 1.0)
+    0.5
+    """
+    return L_k - Dpp_k * Dp_star / D_star
+
+
+@jitable
+def dufour_coefficient_reduced(mass_ratio, x1, Dpp_k, D_star, d):
     r"""Dufour coefficient (thermal-diffusion factor) :math:`\kappa_T` (GMD06 Eq. (2.19)).
 
     .. math::
 
         \kappa_T = T\frac{D''}{D} - \frac{d+2}{2}\frac{n}{\rho}(m_2 - m_1)
+        = \frac{\mu_{12}}{x_1\mu + x_2}\frac{D''_k}{D^*} - \frac{d+2}{2}\frac{1-\mu}{x_1\mu + x_2}
 
     Dimensionless; antisymmetric under :math:`1\leftrightarrow2`.
 
     Parameters
     ----------
-    dpp, diff : array_like
-        Dimensional :math:`D''` and :math:`D`.
-    n, rho, T, m1, m2 : array_like
-        Number density, mass density, temperature, masses.
+    mass_ratio, x1 : array_like
+        :math:`m_1/m_2` and the mole fraction, dimensionless.
+    Dpp_k, D_star : array_like
+        Bracket of (2.12) and :math:`D^*`, dimensionless.
     d : int or float
         Spatial dimension.
 
@@ -464,37 +572,88 @@ def dufour_coefficient(dpp, diff, n, rho, T, m1, m2, d):
 
     Examples
     --------
-    >>> dufour_coefficient(0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 3)
+    >>> dufour_coefficient_reduced(1.0, 0.5, 0.0, 1.0, 3)
     0.0
     """
-    return T * dpp / diff - 0.5 * (d + 2.0) * n / rho * (m2 - m1)
+    mbar = x1 * mass_ratio + 1.0 - x1
+    return (mass_ratio / (1.0 + mass_ratio) * Dpp_k / D_star - 0.5 * (d + 2.0) * (1.0 - mass_ratio)) / mbar
+
+
+# --- units of the dimensional coefficients -------------------------------------------------
+
+
+class CoefficientUnits(NamedTuple):
+    r"""The factor that makes each reduced coefficient dimensional (GMD06 (2.8), (2.12)–(2.14), (A22)).
+
+    ``D`` multiplies :math:`D^*`, ``Dp`` :math:`D_p^*` and :math:`D'^*`, ``Dpp``
+    :math:`D''_k`, ``L`` :math:`L_k` and :math:`L_{p,k}`, ``lam`` :math:`\lambda_k`,
+    :math:`\kappa_k` and :math:`(\kappa+nL_p)_k`, ``eta`` :math:`\eta_k`.
+    """
+
+    D: float
+    Dp: float
+    Dpp: float
+    L: float
+    lam: float
+    eta: float
 
 
 @jitable
-def pressure_heat_coefficient(L, dpp, dp, diff, rho, T, n, m1, m2):
-    r"""Coefficient :math:`L_p` of :math:`-\nabla p` in the heat flow (GMD06 Eq. (2.20)).
+def _per_cross_section(x, sigma, d):
+    # x / sigma^(d-1), by repeated division (finite whenever the result is)
+    if d == 3:
+        return x / sigma / sigma
+    if d == 2:
+        return x / sigma
+    return x / sigma ** (d - 1.0)
+
+
+@jitable
+def coefficient_units(mass_ratio, size_ratio, x1, m2, sigma2, n, T, d):
+    r"""Units of the reduced coefficients in the unit system of :math:`m_2, \sigma_2, n, T`.
 
     .. math::
 
-        L_p = L - \frac{\rho^2T}{n^2m_1m_2}\frac{D''D_p}{D}
+        [D] = \frac{\rho T}{m_1m_2\nu_0},\ [D_p] = [D'] = \frac{nT}{\rho\nu_0},\
+        [D''] = \frac{n}{(m_1+m_2)\nu_0},\ [L] = \frac{T}{(m_1+m_2)\nu_0},\
+        [\lambda] = \frac{nT}{(m_1+m_2)\nu_0},\ [\eta] = \frac{nT}{\nu_0}
 
-    Zero for elastic collisions; new for granular mixtures.
+    (GMD06 (2.8), (2.12)–(2.14), (A22)), with :math:`\nu_0 = \sqrt\pi\, n\sigma_{12}^{d-1}v_0`.
+    The powers of :math:`n` cancel analytically and are cancelled here, so that each factor
+    is finite whenever it is representable (e.g. :math:`n = 10^{300}`,
+    :math:`\sigma_2 = 10^{-150}`).
 
     Parameters
     ----------
-    L, dpp, dp, diff : array_like
-        Dimensional :math:`L`, :math:`D''`, :math:`D_p`, :math:`D`.
-    rho, T, n, m1, m2 : array_like
-        Mass density, temperature, number density, masses.
+    mass_ratio, size_ratio, x1 : array_like
+        Dimensionless state.
+    m2, sigma2, n, T : array_like
+        Mass, diameter of species 2, number density, temperature (:math:`k_B = 1`).
+    d : int or float
+        Spatial dimension.
 
     Returns
     -------
-    ndarray
-        Units of :math:`L`.
+    CoefficientUnits
 
     Examples
     --------
-    >>> pressure_heat_coefficient(1.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0)
-    1.0
+    >>> u = coefficient_units(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 1.0, 3)
+    >>> bool(abs(u.eta - 1 / (2 * np.sqrt(np.pi))) < 1e-15)   # nT/nu0, nu0 = 2 sqrt(pi)
+    True
     """
-    return L - rho * rho * T / (n * n * m1 * m2) * dpp * dp / diff
+    v0 = thermal_speed(mass_ratio, m2, T)
+    sig = sigma12(size_ratio, sigma2)
+    # w = T/(sqrt(pi) v0) = n T sigma12^(d-1)/nu0, written without T/v0 (finite whenever w is)
+    w = np.sqrt(T) * np.sqrt(m2) / (1.7724538509055159 * np.sqrt(2.0 * (1.0 + mass_ratio) / mass_ratio))
+    mbar = (x1 * mass_ratio + 1.0 - x1) * m2
+    msum = (1.0 + mass_ratio) * m2
+    area = areal_density(n, sig, d)
+    return CoefficientUnits(
+        _per_cross_section(w * (x1 * mass_ratio + 1.0 - x1) / (mass_ratio * m2), sig, d),
+        w / mbar / area,
+        _per_cross_section(1.0 / (msum * 1.7724538509055159 * v0), sig, d),
+        w / msum / area,
+        _per_cross_section(w / msum, sig, d),
+        _per_cross_section(w, sig, d),
+    )

@@ -1,0 +1,221 @@
+r"""The compiled batch kernel: the stages of the theory and of the analyses, chained per point.
+
+Data flow of one state point (all records in :mod:`granmix.theory.records`)::
+
+    inputs ─► Mixture, Units
+           ─► hcs_stage ─────────► HCSState           (theory.kernel)
+           ─► transport_stage ───► Transport          (theory.kernel: GMD06 scheme, or a Sonine-N solver)
+           ─► reduced_stage ─────► Reduced            (theory.kernel)
+           ─► dimensional_stage ─► Dimensional        (theory.kernel)
+           ─► analyses_stage ────► Analyses           (analyses.kernel)
+
+:data:`OUTPUT_TABLE` is the one definition of the outputs: name, the record and field it is
+taken from, long name, units and equation.  Adding an output that a stage already computes is
+one row of the table; a new quantity is one field of a record (and its computation in the
+stage) plus one row.  :func:`stages` returns every record of one point to Python.
+
+The approximation reaches the kernel as explicit arguments (never globals): ``d`` (float),
+``sonine`` (int code, 0 = the GMD06 scheme), ``hcs_order`` (int) and ``equipartition`` (bool),
+from :meth:`granmix.models.Approximation.kernel_args`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+from numba.extending import overload
+
+from . import status as st
+from .analyses.kernel import Analyses, analyses_stage
+from .inputs import INPUT_NAMES, Units
+from .theory.kernel import dimensional_stage, gmd06_transport, hcs_stage, reduced_stage, transport_stage
+from .theory.parameters import mixture
+from .theory.records import Dimensional, HCSState, Reduced, Transport
+
+__all__ = ["INPUTS", "OUTPUTS", "OUTPUT_TABLE", "OUTPUT_META", "evaluate_batch", "stages"]
+
+INPUTS = INPUT_NAMES
+"""Input columns of the kernel, in order."""
+
+_U_D = "sqrt(T/m2) / sigma2^(d-1)"
+_U_DP = "sqrt(T/m2) / (n sigma2^(d-1))"
+
+# name, record, field, long name, units, reference
+OUTPUT_TABLE = (
+    ("gamma", "hcs", "gamma", "temperature ratio T1/T2", "1", "GMD06 (A2)"),
+    ("gamma1", "hcs", "gamma1", "T1/T", "1", "GMD06 (2.11a)"),
+    ("gamma2", "hcs", "gamma2", "T2/T", "1", "GMD06 (2.11a)"),
+    ("zeta_star", "hcs", "zeta", "reduced cooling rate zeta/nu0", "1", "GMD06 (A2), nu0 below (2.8)"),
+    ("nu_star", "transport", "nu_star", "reduced mass-flux collision frequency", "1", "GMD06 (A4)"),
+    ("c1", "hcs", "c1", "fourth cumulant of species 1 (c = 2 a2)", "1", "docs/theory.md"),
+    ("c2", "hcs", "c2", "fourth cumulant of species 2 (c = 2 a2)", "1", "docs/theory.md"),
+    ("D_star", "transport", "D_star", "reduced mutual diffusion coefficient", "1", "GMD06 (2.8)-(2.9)"),
+    ("Dp_star", "transport", "Dp_star", "reduced pressure diffusion coefficient", "1", "GMD06 (2.8), (2.10)"),
+    ("Dprime_star", "transport", "Dprime_star", "reduced thermal diffusion coefficient", "1",
+     "GMD06 (2.8), (2.11)"),
+    ("Dpp_star", "reduced", "Dpp_star", "reduced Dufour-like coefficient nu0 T D''/(n v0^2)", "1", "GMD06 (5.12)"),
+    ("L_star", "reduced", "L_star", "reduced coefficient nu0 L / v0^2", "1", "GMD06 (5.12)"),
+    ("lambda_star", "reduced", "lambda_star", "reduced coefficient nu0 lambda/(n v0^2)", "1", "GMD06 (5.12)"),
+    ("eta_star", "reduced", "eta_star", "reduced shear viscosity nu0 eta/(rho v0^2)", "1", "GMD06 (5.11)"),
+    ("kappa_T", "reduced", "kappa_T", "Dufour coefficient (thermal-diffusion factor)", "1", "GMD06 (2.19)"),
+    ("Lp_star", "reduced", "Lp_star", "reduced L_p = -(2/(d+2)) (m1+m2) nu0 L_p / T", "1",
+     "GMD06 Fig. 6 (erratum E4)"),
+    ("D", "dimensional", "D", "mutual diffusion coefficient", _U_D, "GMD06 (2.1), (2.8)"),
+    ("Dp", "dimensional", "Dp", "pressure diffusion coefficient", _U_DP, "GMD06 (2.1), (2.8)"),
+    ("Dprime", "dimensional", "Dprime", "thermal diffusion coefficient", _U_DP, "GMD06 (2.1), (2.8)"),
+    ("Dpp", "dimensional", "Dpp", "heat-flux coefficient of grad x1 (q = -T^2 D'' grad x1 - ...)",
+     "1 / (sqrt(m2 T) sigma2^(d-1))", "GMD06 (2.2), (2.12)"),
+    ("L", "dimensional", "L", "heat-flux coefficient of grad p", _U_DP, "GMD06 (2.2), (2.13)"),
+    ("lambda", "dimensional", "lam", "heat-flux coefficient of grad T", _U_D, "GMD06 (2.2), (2.14)"),
+    ("eta", "dimensional", "eta", "shear viscosity", "sqrt(m2 T) / sigma2^(d-1)", "GMD06 (A22)-(A26)"),
+    ("kappa", "dimensional", "kappa", "thermal conductivity", _U_D, "GMD06 (2.18)"),
+    ("L_p", "dimensional", "L_p", "heat-flow coefficient of grad p", _U_DP, "GMD06 (2.20)"),
+    ("kappa_bar", "dimensional", "kappa_bar",
+     "kappa + n L_p: coefficient of grad T when J_q is written with grad T, grad n, j1", _U_D, "GMD06 (2.21)-(2.22)"),
+    ("P", "analyses", "P", "Onsager violation P (first Sonine)", "1", "GMD06 (4.13)"),
+    ("Q", "analyses", "Q", "Onsager violation Q", "1", "GMD06 (4.14)"),
+    ("R", "analyses", "R", "Onsager violation R (first Sonine; corrected (4.15), erratum E7)", "1", "GMD06 (4.15)"),
+    ("P_full", "analyses", "P_full", "violation of L_1q = L_q1 with the second-Sonine D''", "1", "GMD06 (4.10)"),
+    ("R_full", "analyses", "R_full",
+     "violation of C_p' = 0 with the second-Sonine heat flux, 2(m1+m2)nu0 C_p'/((d+2)T)", "1",
+     "GMD06 (4.9), (4.12)"),
+    ("k_perp_c", "analyses", "k_perp_c", "critical wave number of the shear modes (units 1/l_H)", "1",
+     "GMD06 (5.25)"),
+    ("k_par_c", "analyses", "k_par_c", "largest wave number of a growing longitudinal mode (units 1/l_H)", "1",
+     "GMD06 Sec. V"),
+    ("dzeta_dx1", "hcs", "dzeta", "(d zeta*/d x1) at constant p, T", "1", "implicit differentiation of (A2)"),
+    ("dgamma_dx1", "hcs", "dgamma", "(d gamma/d x1) at constant p, T", "1", "implicit differentiation of (A2)"),
+)
+
+OUTPUTS = tuple(row[0] for row in OUTPUT_TABLE)
+"""Output columns, in order (the status is returned separately as an integer bitmask)."""
+OUTPUT_META: dict = {row[0]: row[3:] for row in OUTPUT_TABLE}
+"""``name -> (long name, units, reference)``."""
+
+_N_OUT = len(OUTPUTS)
+_RECORDS = {"hcs": HCSState, "transport": Transport, "reduced": Reduced, "dimensional": Dimensional,
+            "analyses": Analyses}
+_ARGS = ("hcs", "transport", "reduced", "dimensional", "analyses")
+
+
+def _fill(out, hcs, transport, reduced, dimensional, analyses):
+    """Copy the outputs from the stage records into ``out`` (compiled: see :func:`_fill_impl`)."""
+    for k, (name, record, field, *_) in enumerate(OUTPUT_TABLE):
+        out[k] = getattr(locals()[record], field)
+
+
+def _fill_source() -> str:
+    """Source of the compiled :func:`_fill`: one store per row of :data:`OUTPUT_TABLE`."""
+    for name, record, field, *_ in OUTPUT_TABLE:
+        if record not in _RECORDS or field not in _RECORDS[record]._fields:
+            raise ValueError(f"output {name!r}: record {record!r} has no field {field!r}")
+    body = "".join(f"    out[{k}] = {record}.{field}  # {name}\n"
+                   for k, (name, record, field, *_) in enumerate(OUTPUT_TABLE))
+    return f"def _fill_impl(out, {', '.join(_ARGS)}):\n{body}"
+
+
+_namespace: dict = {}
+exec(_fill_source(), _namespace)  # noqa: S102 - generated from OUTPUT_TABLE only
+
+
+@overload(_fill)
+def _fill_overload(out, hcs, transport, reduced, dimensional, analyses):
+    return _namespace["_fill_impl"]
+
+
+_JIT = dict(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+
+
+@numba.njit(**_JIT)
+def _point(inp, d, sonine, hcs_order, equip, out):
+    """Evaluate one state point: chain the stages, fill ``out``, return the status bitmask."""
+    m = mixture(inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], d)
+    u = Units(inp[6], inp[7], inp[8], inp[9])
+    h, status = hcs_stage(m, d, hcs_order, equip)
+    if status & st.GAMMA_UNSOLVED:
+        for k in range(_N_OUT):
+            out[k] = math.nan
+        return st.GAMMA_UNSOLVED
+    t, s_tr = transport_stage(m, h, d, sonine)
+    red, s_red = reduced_stage(m, h, t, d)
+    dim = dimensional_stage(m, u, t, red, d)
+    an, s_an = analyses_stage(m, h, t, red, d)
+    status |= s_tr | s_red | s_an
+    _fill(out, h, t, red, dim, an)
+    for k in range(_N_OUT):
+        if not math.isfinite(out[k]):
+            status |= st.NONFINITE
+            break
+    return status
+
+
+@numba.njit(**_JIT)
+def _stages_point(inp, d, sonine, hcs_order, equip):
+    """The records of every stage of one point (the chain of :func:`_point`, plus the GMD06
+    scheme's intermediates), for :func:`stages`."""
+    m = mixture(inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], d)
+    u = Units(inp[6], inp[7], inp[8], inp[9])
+    h, status = hcs_stage(m, d, hcs_order, equip)
+    details, _, _ = gmd06_transport(m, h, d)
+    t, s_tr = transport_stage(m, h, d, sonine)
+    red, s_red = reduced_stage(m, h, t, d)
+    dim = dimensional_stage(m, u, t, red, d)
+    an, s_an = analyses_stage(m, h, t, red, d)
+    if not status & st.GAMMA_UNSOLVED:
+        status |= s_tr | s_red | s_an
+    return m, u, h, details, t, red, dim, an, status
+
+
+@numba.njit(**_JIT)
+def evaluate_batch(columns, valid, d, sonine, hcs_order, equip, out, status):
+    """Evaluate every point whose ``valid`` flag is set.
+
+    ``columns`` is a tuple of the 10 input arrays (1-D, length N, in the order of
+    :data:`INPUTS`); ``out`` has shape (N, len(OUTPUTS)); ``d, sonine, hcs_order, equip`` are
+    :meth:`granmix.models.Approximation.kernel_args`.
+    """
+    inp = np.empty(10)
+    for i in range(valid.shape[0]):
+        if not valid[i]:
+            for k in range(_N_OUT):
+                out[i, k] = math.nan
+            status[i] = st.INVALID_INPUT
+            continue
+        for k in range(10):
+            inp[k] = columns[k][i]
+        status[i] = _point(inp, d, sonine, hcs_order, equip, out[i])
+
+
+def stages(mass_ratio, size_ratio, x1, alpha11=None, alpha22=None, alpha12=None, *, alpha=None, m2=1.0,
+           sigma2=1.0, n=1.0, T=1.0, model=None, **options) -> dict:
+    """Every intermediate record of one state point, as computed by the compiled kernel.
+
+    Arguments as :func:`granmix.evaluate` (scalars only; invalid inputs raise).  Returns a dict
+    ``stage name -> {field: value}`` for the stages ``mixture``, ``units``, ``hcs``,
+    ``collision``, ``mass_flux``, ``heat_flux``, ``viscosity`` (the GMD06 scheme's
+    intermediates), ``transport``, ``reduced``, ``dimensional``, ``analyses``, plus
+    ``status`` (bitmask), ``status_text`` and ``model`` (its name).
+
+    Examples
+    --------
+    >>> s = stages(4.0, 1.0, 0.2, alpha=0.9)
+    >>> sorted(s["transport"])[:3]
+    ['D_star', 'Dp_star', 'Dpp_k']
+    >>> s["status_text"], s["model"]
+    ('ok', 'GMD06, cumulant-HCS, d=3')
+    """
+    from .inputs import resolve_restitution, validate_scalar
+    from .models import Approximation
+
+    approx = Approximation.resolve(model, **options)
+    alphas, names = resolve_restitution(alpha, alpha11, alpha22, alpha12)
+    raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
+    inp = np.array([validate_scalar(names.get(k, k), raw[k], spec_name=k) for k in INPUT_NAMES])
+    m, u, h, details, t, red, dim, an, code = _stages_point(inp, *approx.kernel_args())
+    out = {"mixture": m._asdict(), "units": u._asdict(), "hcs": h._asdict()}
+    out.update({k: v._asdict() for k, v in details._asdict().items()})
+    out.update(transport=t._asdict(), reduced=red._asdict(), dimensional=dim._asdict(), analyses=an._asdict())
+    out.update(status=int(code), status_text=st.describe(int(code)), model=approx.name)
+    return out
