@@ -8,113 +8,22 @@ r"""Labelled, broadcasting evaluation of the whole theory: :func:`evaluate`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 import xarray as xr
 
-from .theory import kernel as _kernel
+from . import inputs
 from . import status as st
-from .theory.parameters import INPUT_SPECS, dimension_check, invalid_mask, validate_scalar
+from .inputs import INPUT_SPECS
+from .models import Approximation
+from . import kernel as _kernel
 
 __all__ = ["evaluate", "Approximation", "OUTPUT_NAMES", "INPUT_NAMES", "OUTPUT_META"]
 
-INPUT_NAMES = _kernel.INPUTS
+INPUT_NAMES = inputs.INPUT_NAMES
 OUTPUT_NAMES = ("status",) + _kernel.OUTPUTS
 
-_U_D = "sqrt(T/m2) / sigma2^(d-1)"
-_U_DP = "sqrt(T/m2) / (n sigma2^(d-1))"
-OUTPUT_META: dict[str, tuple[str, str, str]] = {
-    # name: (long name, units, reference)
-    "gamma": ("temperature ratio T1/T2", "1", "GMD06 (A2)"),
-    "gamma1": ("T1/T", "1", "GMD06 (2.11a)"),
-    "gamma2": ("T2/T", "1", "GMD06 (2.11a)"),
-    "zeta_star": ("reduced cooling rate zeta/nu0", "1", "GMD06 (A2), nu0 below (2.8)"),
-    "nu_star": ("reduced mass-flux collision frequency", "1", "GMD06 (A4)"),
-    "c1": ("fourth cumulant of species 1 (c = 2 a2)", "1", "docs/theory.md"),
-    "c2": ("fourth cumulant of species 2 (c = 2 a2)", "1", "docs/theory.md"),
-    "D_star": ("reduced mutual diffusion coefficient", "1", "GMD06 (2.8)-(2.9)"),
-    "Dp_star": ("reduced pressure diffusion coefficient", "1", "GMD06 (2.8), (2.10)"),
-    "Dprime_star": ("reduced thermal diffusion coefficient", "1", "GMD06 (2.8), (2.11)"),
-    "Dpp_star": ("reduced Dufour-like coefficient nu0 T D''/(n v0^2)", "1", "GMD06 (5.12)"),
-    "L_star": ("reduced coefficient nu0 L / v0^2", "1", "GMD06 (5.12)"),
-    "lambda_star": ("reduced coefficient nu0 lambda/(n v0^2)", "1", "GMD06 (5.12)"),
-    "eta_star": ("reduced shear viscosity nu0 eta/(rho v0^2)", "1", "GMD06 (5.11)"),
-    "kappa_T": ("Dufour coefficient (thermal-diffusion factor)", "1", "GMD06 (2.19)"),
-    "Lp_star": ("reduced L_p = -(2/(d+2)) (m1+m2) nu0 L_p / T", "1", "GMD06 Fig. 6 (erratum E4)"),
-    "D": ("mutual diffusion coefficient", _U_D, "GMD06 (2.1), (2.8)"),
-    "Dp": ("pressure diffusion coefficient", _U_DP, "GMD06 (2.1), (2.8)"),
-    "Dprime": ("thermal diffusion coefficient", _U_DP, "GMD06 (2.1), (2.8)"),
-    "Dpp": ("heat-flux coefficient of grad x1 (q = -T^2 D'' grad x1 - ...)",
-            "1 / (sqrt(m2 T) sigma2^(d-1))", "GMD06 (2.2), (2.12)"),
-    "L": ("heat-flux coefficient of grad p", _U_DP, "GMD06 (2.2), (2.13)"),
-    "lambda": ("heat-flux coefficient of grad T", _U_D, "GMD06 (2.2), (2.14)"),
-    "eta": ("shear viscosity", "sqrt(m2 T) / sigma2^(d-1)", "GMD06 (A22)-(A26)"),
-    "kappa": ("thermal conductivity", _U_D, "GMD06 (2.18)"),
-    "L_p": ("heat-flow coefficient of grad p", _U_DP, "GMD06 (2.20)"),
-    "kappa_bar": ("kappa + n L_p: coefficient of grad T when J_q is written with grad T, grad n, j1",
-                  _U_D, "GMD06 (2.21)-(2.22)"),
-    "P": ("Onsager violation P (first Sonine)", "1", "GMD06 (4.13)"),
-    "Q": ("Onsager violation Q", "1", "GMD06 (4.14)"),
-    "R": ("Onsager violation R (first Sonine; corrected (4.15), erratum E7)", "1", "GMD06 (4.15)"),
-    "P_full": ("violation of L_1q = L_q1 with the second-Sonine D''", "1", "GMD06 (4.10)"),
-    "R_full": ("violation of C_p' = 0 with the second-Sonine heat flux, 2(m1+m2)nu0 C_p'/((d+2)T)",
-               "1", "GMD06 (4.9), (4.12)"),
-    "k_perp_c": ("critical wave number of the shear modes (units 1/l_H)", "1", "GMD06 (5.25)"),
-    "k_par_c": ("largest wave number of a growing longitudinal mode (units 1/l_H)", "1", "GMD06 Sec. V"),
-    "dzeta_dx1": ("(d zeta*/d x1) at constant p, T", "1", "implicit differentiation of (A2)"),
-    "dgamma_dx1": ("(d gamma/d x1) at constant p, T", "1", "implicit differentiation of (A2)"),
-}
-
-
-@dataclass(frozen=True)
-class Approximation:
-    """Explicit approximation choices (never global state).
-
-    Parameters
-    ----------
-    dimension : int
-        2 (disks) or 3 (spheres).
-    cumulants : bool
-        Keep the fourth cumulants :math:`c_i` of the HCS distributions (the full first-
-        Sonine theory, GMD06's solid curves) or set :math:`c_i = 0` (GMD06 Appendix A).
-    equipartition : bool
-        Force :math:`T_1 = T_2 = T` (:math:`\\gamma = 1`), with the global cooling rate
-        :math:`\\zeta^* = x_1\\zeta_1^* + x_2\\zeta_2^*` (GMD06 Fig. 3, dashed lines).
-    """
-
-    dimension: int = 3
-    cumulants: bool = True
-    equipartition: bool = False
-
-    def __post_init__(self):
-        object.__setattr__(self, "dimension", dimension_check(self.dimension))
-
-    def attrs(self) -> dict:
-        return {
-            "dimension": int(self.dimension),
-            "cumulants": int(bool(self.cumulants)),
-            "equipartition": int(bool(self.equipartition)),
-            "sonine": "first Sonine for mass flux and viscosity, second Sonine for heat flux",
-            "nu0": "sqrt(pi) n sigma12^(d-1) v0, v0 = sqrt(2 T (m1+m2)/(m1 m2))",
-        }
-
-
-def _as_float_array(value):
-    if isinstance(value, xr.DataArray):
-        return value
-    try:
-        return np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        # non-numeric entries become NaN (flagged invalid), elementwise
-        arr = np.asarray(value, dtype=object)
-        flat = np.empty(arr.size, dtype=float)
-        for k, v in enumerate(arr.ravel()):
-            try:
-                flat[k] = float(v)
-            except (TypeError, ValueError):
-                flat[k] = np.nan
-        return flat.reshape(arr.shape)
+OUTPUT_META = _kernel.OUTPUT_META
+"""``name -> (long name, units, reference)`` of every output."""
 
 
 def evaluate(
@@ -130,9 +39,13 @@ def evaluate(
     sigma2=1.0,
     n=1.0,
     T=1.0,
-    dimension: int = 3,
-    cumulants: bool = True,
-    equipartition: bool = False,
+    model=None,
+    dimension=None,
+    sonine_order=None,
+    hcs_order=None,
+    cumulants=None,
+    equipartition=None,
+    errors: str = "flag",
 ) -> xr.Dataset:
     r"""Temperature ratio, cooling rate and every Navier–Stokes transport coefficient.
 
@@ -155,12 +68,26 @@ def evaluate(
     m2, sigma2, n, T : array_like, optional
         Mass and diameter of species 2, total number density and temperature (units with
         :math:`k_B = 1`, any consistent system; default 1) for the dimensional outputs.
-    dimension : {3, 2}
-        Spheres or disks.
-    cumulants : bool
-        Include the HCS cumulants :math:`c_i` (default) or use Maxwellian reference states.
-    equipartition : bool
-        Force :math:`\gamma = 1` (see :class:`Approximation`).
+    model : Approximation or str, optional
+        The approximation (:class:`granmix.models.Approximation`) or the name of a preset of
+        :data:`granmix.models.MODELS` (``"GMD06"``, ``"GMD06-Maxwellian"``).  Default: the
+        GMD06 scheme with the cumulant HCS, ``d = 3``.  Recorded in the result's ``attrs``.
+    dimension : {3, 2}, optional
+        Spheres (default) or disks.
+    sonine_order : None, optional
+        ``None``: the GMD06 scheme (first Sonine for mass flux and viscosity, second for
+        heat); other orders are not implemented yet.
+    hcs_order : {1, 0}, optional
+        ``1`` (default): HCS cumulants :math:`c_i` to first order; ``0``: Maxwellian HCS.
+    cumulants : bool, optional
+        Alias of ``hcs_order``: ``True`` = 1, ``False`` = 0 (strictly a bool).
+    equipartition : bool, optional
+        Force :math:`\gamma = 1` (default ``False``).
+    errors : {"flag", "raise"}
+        Error policy for invalid inputs, the same for scalars and arrays.  ``"flag"``
+        (default): invalid points get NaN outputs and status ``invalid_input``, the rest is
+        computed.  ``"raise"``: :class:`ValueError` naming the first invalid parameter, its
+        value (and index, for arrays) and its valid range.
 
     Returns
     -------
@@ -172,8 +99,9 @@ def evaluate(
     Raises
     ------
     ValueError
-        If every input is a scalar and one is out of range (message names the parameter
-        and its valid range), or if ``dimension`` is not 2 or 3.
+        With ``errors="raise"``, if an input is out of range; always, if the restitution
+        coefficients are given inconsistently (``alpha`` together with ``alpha11``, ...) or an
+        approximation argument is invalid.
 
     Examples
     --------
@@ -183,45 +111,17 @@ def evaluate(
     >>> [str(s) for s in r["status_text"].values]
     ['ok', 'ok']
     """
-    approx = Approximation(dimension, bool(cumulants), bool(equipartition))
-    if alpha is not None:
-        if any(a is not None for a in (alpha11, alpha22, alpha12)):
-            raise ValueError("give either alpha or alpha11/alpha22/alpha12, not both")
-        alpha11 = alpha22 = alpha12 = alpha
-    missing = [k for k, v in (("alpha11", alpha11), ("alpha22", alpha22), ("alpha12", alpha12)) if v is None]
-    if missing:
-        raise ValueError(f"missing restitution coefficient(s): {', '.join(missing)} (or give alpha)")
-    raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, alpha11=alpha11, alpha22=alpha22,
-               alpha12=alpha12, m2=m2, sigma2=sigma2, n=n, T=T)
-    values = {k: _as_float_array(v) for k, v in raw.items()}
-
-    use_xr = any(isinstance(v, xr.DataArray) for v in values.values())
-    if use_xr:
-        das = xr.broadcast(*[v if isinstance(v, xr.DataArray) else xr.DataArray(v) for v in values.values()])
-        dims = das[0].dims
-        coords = das[0].coords
-        arrays = [np.asarray(da.transpose(*dims).values, dtype=float) for da in das]
-    else:
-        arrays = np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in values.values()])
-        shape = arrays[0].shape
-        dims = ("point",) if len(shape) == 1 else tuple(f"dim_{k}" for k in range(len(shape)))
-        coords = None
-    shape = arrays[0].shape
-    scalar = len(shape) == 0
-
-    valid = np.ones(shape, dtype=bool)
-    for name, arr in zip(INPUT_NAMES, arrays):
-        bad = invalid_mask(name, arr)
-        if scalar and bool(bad):
-            validate_scalar(name, raw[name])  # raises with the message
-        valid &= ~bad
-
-    columns = tuple(np.ascontiguousarray(a, dtype=float).reshape(-1) for a in arrays)
+    approx = Approximation.resolve(model, dimension=dimension, sonine_order=sonine_order, hcs_order=hcs_order,
+                                   cumulants=cumulants, equipartition=equipartition)
+    alphas, names = inputs.resolve_restitution(alpha, alpha11, alpha22, alpha12)
+    raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
+    batch = inputs.prepare(raw, names, errors)
+    dims, coords, shape = batch.dims, batch.coords, batch.shape
+    columns = batch.columns()
     npts = columns[0].shape[0]
     out = np.empty((npts, len(_kernel.OUTPUTS)), dtype=float)
     code = np.empty(npts, dtype=np.int64)
-    _kernel.evaluate_batch(columns, np.ascontiguousarray(valid).reshape(-1), float(approx.dimension),
-                           approx.cumulants, approx.equipartition, out, code)
+    _kernel.evaluate_batch(columns, np.ascontiguousarray(batch.valid).reshape(-1), *approx.kernel_args(), out, code)
 
     data_vars = {}
     code_arr = code.reshape(shape)
@@ -230,8 +130,9 @@ def evaluate(
     for k, name in enumerate(_kernel.OUTPUTS):
         long_name, units, ref = OUTPUT_META[name]
         data_vars[name] = (dims, out[:, k].reshape(shape), {"long_name": long_name, "units": units,
-                                                           "reference": ref})
-    for name, arr in zip(INPUT_NAMES, arrays):
+                                                           "reference": ref, "model": approx.name})
+    for name in INPUT_NAMES:
+        arr = batch.arrays[name]
         data_vars["input_" + name] = (dims, arr, {"long_name": f"input {name}",
                                                   "valid_range": INPUT_SPECS[name].range_text()})
     attrs = approx.attrs()

@@ -10,32 +10,27 @@ is described, in reduced form, by
 
 The functions below give the combinations that appear throughout the theory
 (Garzó, Montanero & Dufty, *Mass and heat fluxes for a binary granular mixture at low
-density*, hereafter GMD06, Sec. II and Appendix A).  All are dimensionless.
+density*, hereafter GMD06, Sec. II and Appendix A).  All are dimensionless.  Validation of
+the inputs and the reduction scales are in :mod:`granmix.inputs`.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
 
-import numpy as np
 from numba.extending import overload
 
 from .._jit import jitable
 
 __all__ = [
+    "Mixture",
+    "mixture",
     "mass_fractions",
     "size_factors",
     "dimension_prefactor",
     "cross_section_power",
-    "InputSpec",
-    "INPUT_SPECS",
-    "validate_scalar",
-    "invalid_mask",
-    "SUPPORTED_DIMENSIONS",
 ]
-
-SUPPORTED_DIMENSIONS = (2, 3)
 
 
 @jitable
@@ -182,95 +177,59 @@ def _dimension_prefactor_jit(d):
     return impl
 
 
-# ----------------------------------------------------------------------------------------
-# input validation
-# ----------------------------------------------------------------------------------------
+class Mixture(NamedTuple):
+    """The reduced mechanical parameters of one mixture, with the combinations used everywhere.
+
+    All fields are dimensionless (floats, or arrays from Python); build it with
+    :func:`mixture`.
+    """
+
+    mass_ratio: float
+    r""":math:`\mu = m_1/m_2`."""
+    size_ratio: float
+    r""":math:`\omega = \sigma_1/\sigma_2`."""
+    x1: float
+    """Mole fraction :math:`x_1 = n_1/n`."""
+    x2: float
+    """:math:`x_2 = 1 - x_1`."""
+    mu12: float
+    r""":math:`\mu_{12} = m_1/(m_1+m_2)`."""
+    mu21: float
+    r""":math:`\mu_{21} = m_2/(m_1+m_2)`."""
+    s11: float
+    r""":math:`(\sigma_1/\sigma_{12})^{d-1}`."""
+    s22: float
+    r""":math:`(\sigma_2/\sigma_{12})^{d-1}`."""
+    alpha11: float
+    alpha22: float
+    alpha12: float
 
 
-@dataclass(frozen=True)
-class InputSpec:
-    """Name, valid range and default of one input of :func:`granmix.evaluate`."""
+@jitable
+def mixture(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, d):
+    r"""The :class:`Mixture` record of a state (mass fractions and size factors included).
 
-    name: str
-    lower: float
-    upper: float
-    lower_open: bool
-    upper_open: bool
-    default: float | None
-    description: str
+    Parameters
+    ----------
+    mass_ratio, size_ratio : array_like
+        :math:`m_1/m_2` and :math:`\sigma_1/\sigma_2`, dimensionless, > 0.
+    x1 : array_like
+        Mole fraction of species 1, dimensionless, in (0, 1).
+    alpha11, alpha22, alpha12 : array_like
+        Restitution coefficients, dimensionless, in (0, 1].
+    d : int or float
+        Spatial dimension.
 
-    def range_text(self) -> str:
-        lo = "(" if self.lower_open else "["
-        hi = ")" if self.upper_open else "]"
-        upper = "inf" if math.isinf(self.upper) else f"{self.upper:g}"
-        return f"{lo}{self.lower:g}, {upper}{hi}"
-
-    def ok(self, value):
-        """Elementwise: finite and inside the valid range."""
-        v = np.asarray(value, dtype=float)
-        with np.errstate(invalid="ignore"):
-            good = np.isfinite(v)
-            good &= (v > self.lower) if self.lower_open else (v >= self.lower)
-            if not math.isinf(self.upper):
-                good &= (v < self.upper) if self.upper_open else (v <= self.upper)
-        return good
-
-
-INPUT_SPECS: dict[str, InputSpec] = {
-    s.name: s
-    for s in [
-        InputSpec("mass_ratio", 0.0, math.inf, True, True, None, "m1/m2"),
-        InputSpec("size_ratio", 0.0, math.inf, True, True, None, "sigma1/sigma2"),
-        InputSpec("x1", 0.0, 1.0, True, True, None, "mole fraction n1/n"),
-        InputSpec("alpha11", 0.0, 1.0, True, False, None, "restitution 1-1"),
-        InputSpec("alpha22", 0.0, 1.0, True, False, None, "restitution 2-2"),
-        InputSpec("alpha12", 0.0, 1.0, True, False, None, "restitution 1-2"),
-        InputSpec("alpha", 0.0, 1.0, True, False, None, "common restitution coefficient"),
-        InputSpec("m2", 0.0, math.inf, True, True, 1.0, "mass of species 2"),
-        InputSpec("sigma2", 0.0, math.inf, True, True, 1.0, "diameter of species 2"),
-        InputSpec("n", 0.0, math.inf, True, True, 1.0, "total number density"),
-        InputSpec("T", 0.0, math.inf, True, True, 1.0, "temperature (k_B = 1)"),
-    ]
-}
-
-
-def _message(spec: InputSpec, value) -> str:
-    return f"invalid {spec.name}={value!r}: must be a finite number in {spec.range_text()}"
-
-
-def validate_scalar(name: str, value) -> float:
-    """Return ``float(value)`` or raise :class:`ValueError` naming the parameter and range.
+    Returns
+    -------
+    Mixture
 
     Examples
     --------
-    >>> validate_scalar("x1", 0.2)
-    0.2
-    >>> validate_scalar("alpha12", 1.5)
-    Traceback (most recent call last):
-    ...
-    ValueError: invalid alpha12=1.5: must be a finite number in (0, 1]
+    >>> m = mixture(4.0, 1.0, 0.2, 0.9, 0.9, 0.9, 3)
+    >>> round(m.mu12, 12), m.x2, m.s11
+    (0.8, 0.8, 1.0)
     """
-    spec = INPUT_SPECS[name]
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(_message(spec, value)) from None
-    if not bool(spec.ok(v)):
-        raise ValueError(_message(spec, value))
-    return v
-
-
-def invalid_mask(name: str, values) -> np.ndarray:
-    """Boolean array, True where ``values`` is outside the valid range of ``name``."""
-    return ~INPUT_SPECS[name].ok(values)
-
-
-def dimension_check(dimension) -> int:
-    """Validate the spatial dimension (2 or 3)."""
-    try:
-        d = int(dimension)
-    except (TypeError, ValueError):
-        d = None
-    if d is None or d != dimension or d not in SUPPORTED_DIMENSIONS:
-        raise ValueError(f"invalid dimension={dimension!r}: must be 2 (disks) or 3 (spheres)")
-    return d
+    mu12, mu21 = mass_fractions(mass_ratio)
+    s11, s22 = size_factors(size_ratio, d)
+    return Mixture(mass_ratio, size_ratio, x1, 1.0 - x1, mu12, mu21, s11, s22, alpha11, alpha22, alpha12)
