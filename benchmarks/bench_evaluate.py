@@ -63,7 +63,7 @@ def scalar_point(mu, om, x1, a11, a22, a12, cum, d=3):
     g = math.exp(brentq(f, lo, hi, xtol=1e-14))
     m = mixture(mu, om, x1, a11, a22, a12, float(d))
     h = hcs_state(m, g, float(d), int(cum), False)
-    t, status = transport_stage(m, h, float(d), 0)
+    t, status = transport_stage(m, h, float(d), 0, int(cum), 0, None, None)
     return h, t, status
 
 

@@ -27,13 +27,19 @@ def test_output_table_is_consistent():
     assert set(DIMENSIONAL) == {"D", "Dp", "Dprime", "Dpp", "L", "lambda", "eta", "kappa", "L_p", "kappa_bar"}
 
 
-@pytest.mark.parametrize("opts", [dict(), dict(cumulants=False), dict(dimension=2, equipartition=True)])
+@pytest.mark.parametrize("opts", [dict(), dict(cumulants=False), dict(dimension=2, equipartition=True),
+                                  dict(sonine_order=3), dict(hcs_order=3, dimension=2),
+                                  dict(sonine_order=2, hcs_order=2, hcs_closure="linear")])
 def test_stages_are_the_records_behind_every_output(opts):
+    from granmix.models import Approximation
+
     s = K.stages(**STATE, **UNITS, **opts)
     r = granmix.evaluate(**STATE, **UNITS, **opts)
     assert s["status"] == int(r["status"]) and s["model"] == r.attrs["model"]
     for name, record, field, *_ in K.OUTPUT_TABLE:
         assert s[record][field] == pytest.approx(float(r[name]), rel=1e-14, abs=1e-300), name
+    if Approximation.resolve(**opts).uses_sonine_solver:
+        return
     # the GMD06 intermediates are the pieces of the transport record
     assert s["mass_flux"]["D_star"] == s["transport"]["D_star"]
     assert s["heat_flux"]["Dpp_k"] == s["transport"]["Dpp_k"] and s["viscosity"]["eta_k"] == s["transport"]["eta_k"]
@@ -46,14 +52,14 @@ def test_stages_run_as_plain_python():
     s = K.stages(**STATE, **UNITS)
     m = mixture(*(STATE[k] for k in ("mass_ratio", "size_ratio", "x1", "alpha11", "alpha22", "alpha12")), 3.0)
     h = HCSState(**s["hcs"])
-    t, status = TK.transport_stage(m, h, 3.0, 0)
+    t, status = TK.transport_stage(m, h, 3.0, 0, 1, 0, None, None)
     assert isinstance(t, Transport) and status == 0
     for k, v in t._asdict().items():
         assert v == pytest.approx(s["transport"][k], rel=1e-12), k
     red, _ = TK.reduced_stage(m, h, t, 3.0)
     for k, v in red._asdict().items():
         assert v == pytest.approx(s["reduced"][k], rel=1e-12), k
-    h2, status = TK.hcs_stage(m, 3.0, 1, False)  # Python control flow around the compiled root finder
+    h2, status = TK.hcs_stage(m, 3.0, 1, 0, False)  # Python control flow around the compiled root finder
     for k, v in h2._asdict().items():
         assert v == pytest.approx(s["hcs"][k], rel=1e-12, abs=1e-15), k
 

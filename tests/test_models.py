@@ -22,9 +22,13 @@ STATE = dict(mass_ratio=4.0, size_ratio=1.0, x1=0.2, alpha=0.8)
     (dict(hcs_order=True), "invalid hcs_order=True: must be an integer"),
     (dict(hcs_order=1.0), "invalid hcs_order=1.0: must be an integer"),
     (dict(hcs_order=-1), "invalid hcs_order=-1"),
-    (dict(hcs_order=2), "invalid hcs_order=2: not implemented"),
-    (dict(sonine_order=2), "invalid sonine_order=2: not implemented"),
-    (dict(sonine_order=0), "invalid sonine_order=0: must be an integer in [1, inf)"),
+    (dict(hcs_order=5), "invalid hcs_order=5: must be an integer in [0, 4]"),
+    (dict(hcs_order=2.0), "invalid hcs_order=2.0"),
+    (dict(sonine_order=41), "invalid sonine_order=41: must be an integer in [1, 40]"),
+    (dict(sonine_order=0), "invalid sonine_order=0: must be an integer in [1, 40]"),
+    (dict(sonine_order=True), "invalid sonine_order=True"),
+    (dict(hcs_closure="cubic"), "invalid hcs_closure='cubic'"),
+    (dict(hcs_order=2, equipartition=True), "equipartition=True is implemented for hcs_order <= 1"),
     (dict(sonine_order="GMD06"), "invalid sonine_order='GMD06'"),
     (dict(cumulants=True, hcs_order=0), "cumulants=True contradicts hcs_order=0"),
     (dict(cumulants=False, hcs_order=1), "cumulants=False contradicts hcs_order=1"),
@@ -92,7 +96,7 @@ def test_cli_model_options(capsys):
     code, out2, _ = run(CLI_STATE + ["--model", "GMD06-Maxwellian"], capsys)
     assert json.loads(out2)["outputs"] == data["outputs"]
     for extra, fragment in ((["--hcs-order", "0", "--cumulants"], "cumulants=True contradicts hcs_order=0"),
-                            (["--sonine-order", "3"], "invalid sonine_order=3: not implemented"),
+                            (["--sonine-order", "41"], "invalid sonine_order=41: must be an integer in [1, 40]"),
                             (["--model", "nope"], "invalid model='nope'")):
         code, out, err = run(CLI_STATE + extra, capsys)
         assert code == 2 and out == "" and err.count("\n") == 1 and fragment in err, (extra, err)

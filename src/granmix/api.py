@@ -43,6 +43,7 @@ def evaluate(
     dimension=None,
     sonine_order=None,
     hcs_order=None,
+    hcs_closure=None,
     cumulants=None,
     equipartition=None,
     errors: str = "flag",
@@ -74,11 +75,18 @@ def evaluate(
         GMD06 scheme with the cumulant HCS, ``d = 3``.  Recorded in the result's ``attrs``.
     dimension : {3, 2}, optional
         Spheres (default) or disks.
-    sonine_order : None, optional
-        ``None``: the GMD06 scheme (first Sonine for mass flux and viscosity, second for
-        heat); other orders are not implemented yet.
-    hcs_order : {1, 0}, optional
-        ``1`` (default): HCS cumulants :math:`c_i` to first order; ``0``: Maxwellian HCS.
+    sonine_order : None or int, optional
+        ``None`` (default): the GMD06 scheme (first Sonine for mass flux and viscosity, second
+        for heat).  ``N`` (1 to 40): the consistent ``N``-th Sonine approximation of every
+        flux (``docs/theory.md`` §13; in the elastic limit Chapman & Cowling's ``[D12]_N``,
+        ``[eta]_N``, ``[lambda]_{N-1}``, ``[k_T]_{N-1}``); ``N >= 2`` is needed for the heat flux.
+    hcs_order : int, optional
+        ``1`` (default): HCS cumulants :math:`c_i` (GMD06); ``0``: Maxwellian HCS; ``K`` (2 to
+        4): Sonine coefficients :math:`a_2 \dots a_{K+1}` per species (``docs/theory.md`` §14),
+        output as ``c_i = 2 a_2``, ``a3_i``, ``a4_i``, ``a5_i`` (0 above the order).
+    hcs_closure : {None, "linear", "quadratic", "full"}, optional
+        Closure of the HCS moment equations (default: ``"linear"`` for ``hcs_order <= 1``, as
+        in GMD06; :data:`granmix.models.HCS_CLOSURE_DEFAULT` above).
     cumulants : bool, optional
         Alias of ``hcs_order``: ``True`` = 1, ``False`` = 0 (strictly a bool).
     equipartition : bool, optional
@@ -112,7 +120,7 @@ def evaluate(
     ['ok', 'ok']
     """
     approx = Approximation.resolve(model, dimension=dimension, sonine_order=sonine_order, hcs_order=hcs_order,
-                                   cumulants=cumulants, equipartition=equipartition)
+                                   hcs_closure=hcs_closure, cumulants=cumulants, equipartition=equipartition)
     alphas, names = inputs.resolve_restitution(alpha, alpha11, alpha22, alpha12)
     raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
     batch = inputs.prepare(raw, names, errors)
@@ -121,7 +129,8 @@ def evaluate(
     npts = columns[0].shape[0]
     out = np.empty((npts, len(_kernel.OUTPUTS)), dtype=float)
     code = np.empty(npts, dtype=np.int64)
-    _kernel.evaluate_batch(columns, np.ascontiguousarray(batch.valid).reshape(-1), *approx.kernel_args(), out, code)
+    _kernel.evaluate_batch(columns, np.ascontiguousarray(batch.valid).reshape(-1), *approx.kernel_args(),
+                           *_kernel.solver_arrays(approx), out, code)
 
     data_vars = {}
     code_arr = code.reshape(shape)

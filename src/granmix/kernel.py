@@ -34,7 +34,7 @@ from .theory.kernel import dimensional_stage, gmd06_transport, hcs_stage, reduce
 from .theory.parameters import mixture
 from .theory.records import Dimensional, HCSState, Reduced, Transport
 
-__all__ = ["INPUTS", "OUTPUTS", "OUTPUT_TABLE", "OUTPUT_META", "evaluate_batch", "stages"]
+__all__ = ["INPUTS", "OUTPUTS", "OUTPUT_TABLE", "OUTPUT_META", "evaluate_batch", "solver_arrays", "stages"]
 
 INPUTS = INPUT_NAMES
 """Input columns of the kernel, in order."""
@@ -51,6 +51,12 @@ OUTPUT_TABLE = (
     ("nu_star", "transport", "nu_star", "reduced mass-flux collision frequency", "1", "GMD06 (A4)"),
     ("c1", "hcs", "c1", "fourth cumulant of species 1 (c = 2 a2)", "1", "docs/theory.md"),
     ("c2", "hcs", "c2", "fourth cumulant of species 2 (c = 2 a2)", "1", "docs/theory.md"),
+    ("a3_1", "hcs", "a3_1", "Sonine coefficient a3 of species 1 (0 for hcs_order < 2)", "1", "docs/theory.md §14"),
+    ("a3_2", "hcs", "a3_2", "Sonine coefficient a3 of species 2 (0 for hcs_order < 2)", "1", "docs/theory.md §14"),
+    ("a4_1", "hcs", "a4_1", "Sonine coefficient a4 of species 1 (0 for hcs_order < 3)", "1", "docs/theory.md §14"),
+    ("a4_2", "hcs", "a4_2", "Sonine coefficient a4 of species 2 (0 for hcs_order < 3)", "1", "docs/theory.md §14"),
+    ("a5_1", "hcs", "a5_1", "Sonine coefficient a5 of species 1 (0 for hcs_order < 4)", "1", "docs/theory.md §14"),
+    ("a5_2", "hcs", "a5_2", "Sonine coefficient a5 of species 2 (0 for hcs_order < 4)", "1", "docs/theory.md §14"),
     ("D_star", "transport", "D_star", "reduced mutual diffusion coefficient", "1", "GMD06 (2.8)-(2.9)"),
     ("Dp_star", "transport", "Dp_star", "reduced pressure diffusion coefficient", "1", "GMD06 (2.8), (2.10)"),
     ("Dprime_star", "transport", "Dprime_star", "reduced thermal diffusion coefficient", "1",
@@ -129,16 +135,16 @@ _JIT = dict(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reas
 
 
 @numba.njit(**_JIT)
-def _point(inp, d, sonine, hcs_order, equip, out):
+def _point(inp, d, sonine, hcs_order, closure, equip, cf, ws, out):
     """Evaluate one state point: chain the stages, fill ``out``, return the status bitmask."""
     m = mixture(inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], d)
     u = Units(inp[6], inp[7], inp[8], inp[9])
-    h, status = hcs_stage(m, d, hcs_order, equip)
+    h, status = hcs_stage(m, d, hcs_order, closure, equip)
     if status & st.GAMMA_UNSOLVED:
         for k in range(_N_OUT):
             out[k] = math.nan
-        return st.GAMMA_UNSOLVED
-    t, s_tr = transport_stage(m, h, d, sonine)
+        return status
+    t, s_tr = transport_stage(m, h, d, sonine, hcs_order, closure, cf, ws)
     red, s_red = reduced_stage(m, h, t, d)
     dim = dimensional_stage(m, u, t, red, d)
     an, s_an = analyses_stage(m, h, t, red, d)
@@ -152,14 +158,14 @@ def _point(inp, d, sonine, hcs_order, equip, out):
 
 
 @numba.njit(**_JIT)
-def _stages_point(inp, d, sonine, hcs_order, equip):
+def _stages_point(inp, d, sonine, hcs_order, closure, equip, cf, ws):
     """The records of every stage of one point (the chain of :func:`_point`, plus the GMD06
     scheme's intermediates), for :func:`stages`."""
     m = mixture(inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], d)
     u = Units(inp[6], inp[7], inp[8], inp[9])
-    h, status = hcs_stage(m, d, hcs_order, equip)
+    h, status = hcs_stage(m, d, hcs_order, closure, equip)
     details, _, _ = gmd06_transport(m, h, d)
-    t, s_tr = transport_stage(m, h, d, sonine)
+    t, s_tr = transport_stage(m, h, d, sonine, hcs_order, closure, cf, ws)
     red, s_red = reduced_stage(m, h, t, d)
     dim = dimensional_stage(m, u, t, red, d)
     an, s_an = analyses_stage(m, h, t, red, d)
@@ -169,12 +175,13 @@ def _stages_point(inp, d, sonine, hcs_order, equip):
 
 
 @numba.njit(**_JIT)
-def evaluate_batch(columns, valid, d, sonine, hcs_order, equip, out, status):
+def evaluate_batch(columns, valid, d, sonine, hcs_order, closure, equip, cf, ws, out, status):
     """Evaluate every point whose ``valid`` flag is set.
 
     ``columns`` is a tuple of the 10 input arrays (1-D, length N, in the order of
-    :data:`INPUTS`); ``out`` has shape (N, len(OUTPUTS)); ``d, sonine, hcs_order, equip`` are
-    :meth:`granmix.models.Approximation.kernel_args`.
+    :data:`INPUTS`); ``out`` has shape (N, len(OUTPUTS)); ``d, sonine, hcs_order, closure,
+    equip`` are :meth:`granmix.models.Approximation.kernel_args`; ``cf, ws`` the closed-form
+    table and the work arrays of the Sonine solver (:func:`solver_arrays`).
     """
     inp = np.empty(10)
     for i in range(valid.shape[0]):
@@ -185,7 +192,18 @@ def evaluate_batch(columns, valid, d, sonine, hcs_order, equip, out, status):
             continue
         for k in range(10):
             inp[k] = columns[k][i]
-        status[i] = _point(inp, d, sonine, hcs_order, equip, out[i])
+        status[i] = _point(inp, d, sonine, hcs_order, closure, equip, cf, ws, out[i])
+
+
+def solver_arrays(approx):
+    """``(cf, ws)`` for :func:`evaluate_batch`: the closed-form table and the work arrays of
+    the Sonine solver at the orders of ``approx`` (small dummies when the GMD06 closed forms
+    are used, so that the compiled signature is always the same)."""
+    from .theory.sonine.closed_forms import dense_table
+    from .theory.sonine.transport import make_workspace
+
+    nc, m = approx.solver_orders() if approx.uses_sonine_solver else (1, 0)
+    return dense_table(approx.dimension, nc, m), make_workspace(nc, m)
 
 
 def stages(mass_ratio, size_ratio, x1, alpha11=None, alpha22=None, alpha12=None, *, alpha=None, m2=1.0,
@@ -213,7 +231,7 @@ def stages(mass_ratio, size_ratio, x1, alpha11=None, alpha22=None, alpha12=None,
     alphas, names = resolve_restitution(alpha, alpha11, alpha22, alpha12)
     raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
     inp = np.array([validate_scalar(names.get(k, k), raw[k], spec_name=k) for k in INPUT_NAMES])
-    m, u, h, details, t, red, dim, an, code = _stages_point(inp, *approx.kernel_args())
+    m, u, h, details, t, red, dim, an, code = _stages_point(inp, *approx.kernel_args(), *solver_arrays(approx))
     out = {"mixture": m._asdict(), "units": u._asdict(), "hcs": h._asdict()}
     out.update({k: v._asdict() for k, v in details._asdict().items()})
     out.update(transport=t._asdict(), reduced=red._asdict(), dimensional=dim._asdict(), analyses=an._asdict())

@@ -33,11 +33,20 @@ LAMBDA_NONPOSITIVE = 128
 ETA_NONPOSITIVE = 256
 """Shear viscosity eta <= 0."""
 DISTRIBUTION_NEGATIVE = 512
-"""A cumulant c_i is so large that the first-Sonine HCS distribution is negative somewhere."""
+"""The negative part of a truncated HCS distribution f_M (1 + sum_k a_k L_k) holds more than
+1e-4 of the particles of its species (granmix.theory.sonine.hcs.negative_fraction).  For the
+first-Sonine HCS (K = 1) that is, to within a thin band, c_i > 8/(d+2) (negative around
+y = (d+2)/2) or c_i < -16/(d(d+2)) (negative at V = 0); a small negative c_i makes the truncated
+distribution negative only far in the tail (mass ~1e-6 at c = -0.03), which is not flagged."""
 NONFINITE = 1024
 """Some output is not finite."""
 STABILITY_UNBOUNDED = 2048
 """A longitudinal mode still grows at large k (unphysical; k_par_c is NaN)."""
+HCS_UNTRUSTED = 4096
+"""The Sonine expansion of the HCS is not trustworthy: a coefficient |a_k,i| > 0.5 (c_i > 1:
+not a small correction), or the HCS equations of order K >= 2 (or a nonlinear closure) have no
+root reached from the first-Sonine one or by continuation from the elastic limit (then the
+outputs are NaN and gamma_unsolved is set too)."""
 
 FLAGS: dict[str, int] = {
     "invalid_input": INVALID_INPUT,
@@ -52,6 +61,7 @@ FLAGS: dict[str, int] = {
     "distribution_negative": DISTRIBUTION_NEGATIVE,
     "nonfinite": NONFINITE,
     "stability_unbounded": STABILITY_UNBOUNDED,
+    "hcs_untrusted": HCS_UNTRUSTED,
 }
 
 

@@ -684,7 +684,8 @@ def compare_assembly(mix: Mixture, sol=None) -> dict:
     m = mixture(f(mix.mu), f(mix.omega), f(mix.x1), f(mix.a11), f(mix.a22), f(mix.a12), dd)
     z, dz = f(red["zeta_star"]), f(red["dzeta_star"])
     h = HCSState(f(sol["gamma"]), f(sol["gamma1"]), f(sol["gamma2"]), z, f(sol["c1"]), f(sol["c2"]),
-                 f(sol["dgamma_dx1"]), f(sol["dgamma1"]), f(sol["dgamma2"]), dz, f(sol["dc1"]), f(sol["dc2"]))
+                 f(sol["dgamma_dx1"]), f(sol["dgamma1"]), f(sol["dgamma2"]), dz, f(sol["dc1"]), f(sol["dc2"]),
+                 *([0.0] * 12))
     col = CollisionFrequencies(*(f(red[k]) for k in ("nu_star", "nu11", "nu12", "nu21", "nu22", "tau12", "tau21",
                                                      "lambda11", "lambda12", "lambda21", "lambda22")))
     Ds, Dps, Dprs = f(red["D_star"]), f(red["Dp_star"]), f(red["Dprime_star"])

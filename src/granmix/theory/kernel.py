@@ -12,10 +12,11 @@ Python when called from Python (for inspection, benchmarks and the derivation to
 Stage contract (``d`` float dimension, ``sonine`` int code with 0 = the GMD06 scheme,
 ``hcs_order`` int, ``equipartition`` bool -- explicit arguments, never globals):
 
-* :func:`hcs_stage` ``(mixture, d, hcs_order, equipartition) -> (HCSState, status)``;
-* :func:`transport_stage` ``(mixture, hcs, d, sonine) -> (Transport, status)``,
-  for the GMD06 scheme :func:`gmd06_transport` = :func:`collision_stage` →
-  :func:`mass_flux_stage` → :func:`heat_flux_stage` → :func:`viscosity_stage`;
+* :func:`hcs_stage` ``(mixture, d, hcs_order, closure, equipartition) -> (HCSState, status)``;
+* :func:`transport_stage` ``(mixture, hcs, d, sonine, hcs_order, closure, cf, ws) ->
+  (Transport, status)``; for the GMD06 scheme with GMD06's HCS :func:`gmd06_transport` =
+  :func:`collision_stage` → :func:`mass_flux_stage` → :func:`heat_flux_stage` →
+  :func:`viscosity_stage`, otherwise the Sonine solver (:func:`sonine_transport`);
 * :func:`reduced_stage` ``(mixture, hcs, transport, d) -> (Reduced, status)``;
 * :func:`dimensional_stage` ``(mixture, units, transport, reduced, d) -> Dimensional``.
 
@@ -32,6 +33,8 @@ from __future__ import annotations
 import math
 
 import numba
+
+import numpy as np
 
 from .. import status as st
 from .._jit import jitable, stage
@@ -51,6 +54,8 @@ from .hcs import (
     temperature_ratio_condition,
     theta_parameters,
 )
+from .sonine.hcs import NEGATIVE_FRACTION_TOL, SONINE_COEFFICIENT_MAX, negative_fraction, solve_hcs_order
+from .sonine.transport import SCHEME_GMD06, SCHEME_ORDER, TRANSPORT_OUTPUTS, solve_transport
 from .records import (
     CollisionFrequencies,
     Dimensional,
@@ -265,18 +270,24 @@ def hcs_state(m, gamma, d, hcs_order, equipartition):
         dc1 = (bx[4].imag + dgamma * bg[4].imag) / _H
         dc2 = (bx[5].imag + dgamma * bg[5].imag) / _H
     return HCSState(gamma, bx[2].real, bx[3].real, zeta, bx[4].real, bx[5].real, dgamma, dg1, dg2, dzeta,
-                    dc1, dc2)
+                    dc1, dc2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
 @jitable
-def hcs_stage(m, d, hcs_order, equipartition):
+def hcs_stage(m, d, hcs_order, closure, equipartition):
     r"""Stage 1, the homogeneous cooling state: ``(HCSState, status)``.
 
-    Solves :math:`\zeta_1^* = \zeta_2^*` for :math:`\gamma` (Maxwellian root first, then
-    with the cumulants solved at each trial :math:`\gamma`), unless ``equipartition`` or all
+    GMD06's HCS (``hcs_order <= 1`` with the linear closure): solves
+    :math:`\zeta_1^* = \zeta_2^*` for :math:`\gamma` (Maxwellian root first, then with the
+    cumulants solved at each trial :math:`\gamma`), unless ``equipartition`` or all
     :math:`\alpha_{ij} = 1` (the elastic HCS is equilibrium exactly: :math:`\gamma = 1`,
-    :math:`\zeta^* = 0`).  Flags ``gamma_unsolved`` (all fields NaN) and
-    ``distribution_negative``.
+    :math:`\zeta^* = 0`).  Any other HCS order or closure: the Sonine HCS of
+    :mod:`granmix.theory.sonine.hcs`, started from GMD06's root (:func:`_sonine_hcs`).
+
+    Flags ``gamma_unsolved`` (all fields NaN), ``distribution_negative`` (the negative part of
+    a truncated distribution holds more than 1e-4 of the particles of its species,
+    :func:`granmix.theory.sonine.hcs.negative_fraction`) and ``hcs_untrusted`` (a Sonine
+    coefficient :math:`|a_{k,i}| > 0.5`, or no root of the HCS equations of order ``K``).
     """
     status = 0
     prm = _prm(m, d)
@@ -289,19 +300,93 @@ def hcs_stage(m, d, hcs_order, equipartition):
         if ok and cum:
             s, ok = _solve_log_gamma(s, 0.02, m.x1, prm, True)
         if not ok or not math.isfinite(s):
-            return HCSState(_NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN), \
-                st.GAMMA_UNSOLVED
+            return _nan_hcs(), st.GAMMA_UNSOLVED
         gamma = math.exp(s)
-    h = hcs_state(m, gamma, d, hcs_order, equipartition)
+    h = hcs_state(m, gamma, d, min(hcs_order, 1), equipartition)
     if elastic:  # remove the O(1e-17) round-off of the cooling rate and its derivative
         h = HCSState(h.gamma, h.gamma1, h.gamma2, 0.0, h.c1, h.c2, h.dgamma, h.dgamma1, h.dgamma2, 0.0,
-                     h.dc1, h.dc2)
+                     h.dc1, h.dc2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    elif hcs_order >= 2 or (hcs_order == 1 and closure != 0):
+        h, ok = _sonine_hcs(m, h, d, hcs_order, closure)
+        if not ok:
+            return _nan_hcs(), st.GAMMA_UNSOLVED | st.HCS_UNTRUSTED
     if cum:
-        ylow = -16.0 / (d * (d + 2.0))
-        yhigh = 8.0 / (d + 2.0)
-        if h.c1 < ylow or h.c1 > yhigh or h.c2 < ylow or h.c2 > yhigh:
-            status |= st.DISTRIBUTION_NEGATIVE
+        a = _coefficients(h, hcs_order)
+        for i in range(2):
+            if negative_fraction(d, a[i], hcs_order) > NEGATIVE_FRACTION_TOL:
+                status |= st.DISTRIBUTION_NEGATIVE
+            for k in range(2, hcs_order + 2):
+                if not abs(a[i, k]) <= SONINE_COEFFICIENT_MAX:
+                    status |= st.HCS_UNTRUSTED
     return h, status
+
+
+@jitable
+def _nan_hcs():
+    n = _NAN
+    return HCSState(n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n)
+
+
+@stage
+def _coefficients(h, K):
+    """Sonine coefficients of both species, ``a[i, k]`` for ``k <= max(K, 1) + 1`` (``a[:, 0] = 1``)."""
+    a = np.zeros((2, max(K, 1) + 2))
+    a[:, 0] = 1.0
+    a[0, 2] = 0.5 * h.c1
+    a[1, 2] = 0.5 * h.c2
+    if K >= 2:
+        a[0, 3] = h.a3_1
+        a[1, 3] = h.a3_2
+    if K >= 3:
+        a[0, 4] = h.a4_1
+        a[1, 4] = h.a4_2
+    if K >= 4:
+        a[0, 5] = h.a5_1
+        a[1, 5] = h.a5_2
+    return a
+
+
+@stage
+def _derivatives(h, K):
+    """x1-derivatives of :func:`_coefficients`."""
+    da = np.zeros((2, max(K, 1) + 2))
+    da[0, 2] = 0.5 * h.dc1
+    da[1, 2] = 0.5 * h.dc2
+    if K >= 2:
+        da[0, 3] = h.da3_1
+        da[1, 3] = h.da3_2
+    if K >= 3:
+        da[0, 4] = h.da4_1
+        da[1, 4] = h.da4_2
+    if K >= 4:
+        da[0, 5] = h.da5_1
+        da[1, 5] = h.da5_2
+    return da
+
+
+@stage
+def _sonine_hcs(m, h1, d, K, closure):
+    """The HCS of order ``K`` with the given closure, started from GMD06's first-Sonine root
+    ``h1``: ``(HCSState, converged)``."""
+    a0 = np.zeros((2, K + 2))
+    a0[:, 0] = 1.0
+    a0[0, 2] = 0.5 * h1.c1
+    a0[1, 2] = 0.5 * h1.c2
+    out = np.zeros(10)
+    a = np.zeros((2, K + 2))
+    da = np.zeros((2, K + 2))
+    solve_hcs_order(d, K, closure, m.x1, m.mu12, m.mu21, m.s11, m.s22, m.alpha11, m.alpha22, m.alpha12,
+                    math.log(h1.gamma), a0, out, a, da)
+    hi = np.zeros((2, 3))
+    dhi = np.zeros((2, 3))
+    for i in range(2):
+        for k in range(3, min(K + 2, 6)):
+            hi[i, k - 3] = a[i, k]
+            dhi[i, k - 3] = da[i, k]
+    h = HCSState(out[0], out[1], out[2], out[3], 2.0 * a[0, 2], 2.0 * a[1, 2], out[5], out[6], out[7], out[4],
+                 2.0 * da[0, 2], 2.0 * da[1, 2], hi[0, 0], hi[1, 0], hi[0, 1], hi[1, 1], hi[0, 2], hi[1, 2],
+                 dhi[0, 0], dhi[1, 0], dhi[0, 1], dhi[1, 1], dhi[0, 2], dhi[1, 2])
+    return h, out[8] == 1.0 and math.isfinite(out[0])
 
 
 @stage
@@ -402,17 +487,46 @@ def gmd06_transport(m, h, d):
     return GMD06Details(col, mf, hf, vi), t, s_mass | s_heat | s_visc
 
 
-@jitable
-def transport_stage(m, h, d, sonine):
+@stage
+def transport_stage(m, h, d, sonine, hcs_order, closure, cf, ws):
     """The Chapman–Enskog solution: ``(Transport, status)``.
 
     ``sonine`` is the kernel code of :attr:`granmix.models.Approximation.sonine_order`:
-    0 = the GMD06 scheme (:func:`gmd06_transport`).  A solver of Sonine order ``N`` plugs in
-    here: it must return a :class:`Transport` (and the ``*_singular`` status flags) computed
-    from the mixture, the :class:`HCSState` and ``d`` only.
+    0 = the GMD06 scheme.  With GMD06's HCS (``hcs_order <= 1``, linear closure) the GMD06
+    scheme is evaluated from its closed forms (:func:`gmd06_transport`); every other case is
+    solved by :func:`granmix.theory.sonine.transport.solve_transport` (the GMD06 truncation
+    for ``sonine = 0``, the consistent order ``N`` otherwise) with the reference distributions
+    of the HCS record.  ``cf`` (closed-form table) and ``ws`` (work arrays) come from
+    :meth:`granmix.models.Approximation.solver_orders` (see :mod:`granmix.kernel`).
     """
-    details, t, status = gmd06_transport(m, h, d)
-    return t, status
+    if sonine == 0 and hcs_order <= 1 and closure == 0:
+        details, t, status = gmd06_transport(m, h, d)
+        return t, status
+    return sonine_transport(m, h, d, sonine, hcs_order, cf, ws)
+
+
+@stage
+def sonine_transport(m, h, d, sonine, hcs_order, cf, ws):
+    """:class:`Transport` and status flags from the Sonine solver (see :func:`transport_stage`)."""
+    M = 0 if hcs_order == 0 else hcs_order + 1
+    a = _coefficients(h, hcs_order)
+    da = _derivatives(h, hcs_order)
+    aref = np.ascontiguousarray(a[:, : M + 1])
+    daref = np.ascontiguousarray(da[:, : M + 1])
+    scheme = SCHEME_GMD06 if sonine == 0 else SCHEME_ORDER
+    nc = 2 if sonine == 0 else sonine
+    out = np.empty(len(TRANSPORT_OUTPUTS))
+    solve_transport(d, nc, scheme, M, m.x1, m.mass_ratio, m.mu12, m.mu21, m.s11, m.s22, m.alpha11,
+                    m.alpha22, m.alpha12, h.gamma1, h.gamma2, h.zeta, h.dzeta, h.dgamma1, h.dgamma2,
+                    aref, daref, cf, ws, out)
+    status = 0
+    if out[7] != 0.0:
+        status |= st.DIFFUSION_SINGULAR
+    if out[8] != 0.0:
+        status |= st.DIFFUSION_SINGULAR | st.HEAT_SINGULAR
+    if out[9] != 0.0:
+        status |= st.VISCOSITY_SINGULAR
+    return Transport(out[10], out[0], out[1], out[2], out[3], out[4], out[5], out[6]), status
 
 
 @jitable

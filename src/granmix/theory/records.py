@@ -59,6 +59,25 @@ class HCSState(NamedTuple):
     r""":math:`\partial c_1/\partial x_1`."""
     dc2: float
     r""":math:`\partial c_2/\partial x_1`."""
+    a3_1: float
+    r"""Sonine coefficient :math:`a_{3,1}` (HCS order :math:`K \ge 2`; 0 below)."""
+    a3_2: float
+    r""":math:`a_{3,2}`."""
+    a4_1: float
+    r""":math:`a_{4,1}` (:math:`K \ge 3`)."""
+    a4_2: float
+    r""":math:`a_{4,2}`."""
+    a5_1: float
+    r""":math:`a_{5,1}` (:math:`K \ge 4`)."""
+    a5_2: float
+    r""":math:`a_{5,2}`."""
+    da3_1: float
+    r""":math:`\partial a_{3,1}/\partial x_1`."""
+    da3_2: float
+    da4_1: float
+    da4_2: float
+    da5_1: float
+    da5_2: float
 
 
 class CollisionFrequencies(NamedTuple):

@@ -61,7 +61,7 @@ __all__ = [
 NODES_MAX = _rules.N_MAX
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def laguerre_all(alpha, y, n, out):
     r"""Fill ``out[0:n]`` with :math:`L_0^{(\alpha)}(y), \dots, L_{n-1}^{(\alpha)}(y)`.
 
@@ -116,7 +116,12 @@ def sonine_norm(k, rank, d):
     >>> sonine_norm(0, 1, 3), sonine_norm(1, 1, 3)   # d/2, (d/2)(d/2+1)
     (1.5, 3.75)
     """
-    return math.exp(math.lgamma(k + d / 2 + rank) - math.lgamma(k + 1) - math.lgamma(d / 2))
+    out = 1.0
+    for j in range(k + rank):          # (d/2)_{k+rank}
+        out *= d / 2 + j
+    for j in range(1, k + 1):          # / k!
+        out /= j
+    return out
 
 
 def _golub_welsch(a, b):

@@ -52,7 +52,7 @@ TABLES = {(d, f): (np.ascontiguousarray(_DATA[f"d{d}_{f}_index"]), np.ascontiguo
           for d in (2, 3) for f in ("VL", "VM", "TL", "TM", "SS")}
 
 
-@numba.njit(cache=True, inline="always", fastmath=True)
+@numba.njit(cache=True, error_model="numpy", inline="always", fastmath=True)
 def _poly(coef, off, du, dl, upow, vpow, lpow):
     s = 0.0 * upow[0]
     for a in range(du + 1):
@@ -64,7 +64,7 @@ def _poly(coef, off, du, dl, upow, vpow, lpow):
     return s
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy", fastmath=True)
 def _fill(index, coef, n0, n1, n2, pw, out, scale):
     for i in range(n0):
         for j in range(n1):
@@ -73,7 +73,7 @@ def _fill(index, coef, n0, n1, n2, pw, out, scale):
                                              index[i, j, k, 2], pw[0], pw[1], pw[2])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def eval_family(index, coef, n0, n1, n2, u, lam, out):
     """``out[i, j, k]`` = element ``(i, j, k)`` of a family at ``(u, lam)``, for
     ``i < n0, j < n1, k < n2`` (real or complex ``u``, ``lam``)."""
@@ -142,7 +142,7 @@ def _dense(d, N, M):
     return np.ascontiguousarray(np.array(rows)), D, L
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy", fastmath=True)
 def eval_transport_dense(C, D, L, N, M, u, lam, fam, mon):
     """Evaluate the dense table ``C`` (:func:`dense_table`) into ``fam[4, M+1, N, N]``.
 
@@ -167,7 +167,7 @@ def eval_transport_dense(C, D, L, N, M, u, lam, fam, mon):
         flat[r] = res[r] * pq if nblk <= r < 2 * nblk else res[r]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def eval_scalar_family(index, coef, K, M1, M2, u, lam, SS):
     """Closed-form counterpart of :func:`.integrals.pair_scalar_family`."""
     eval_family(index, coef, K + 1, M1 + 1, M2 + 1, u, lam, SS)

@@ -70,6 +70,7 @@ import numpy as np
 from .closed_forms import K_S, LAM_MAX, LAM_MIN, TABLES, eval_scalar_family
 from .basis import laguerre_all
 from .integrals import pair_scalar_family
+from .transport import _lu_solve
 
 __all__ = ["CLOSURE_LINEAR", "CLOSURE_QUADRATIC", "CLOSURE_FULL", "CLOSURES", "K_MAX", "hcs_residual", "solve_hcs_order",
            "HCS_OUTPUTS"]
@@ -89,7 +90,7 @@ HCS_OUTPUTS = ("gamma", "gamma1", "gamma2", "zeta", "dzeta", "dgamma", "dgamma1"
                "ok", "newton_iterations")
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _families(d, K, u, lam, out):
     """SS[k, m, n] (k, m, n <= K + 1) of one pair into ``out``."""
     idx, co = SS_TABLES[1] if d == 3.0 else SS_TABLES[0]
@@ -99,12 +100,18 @@ def _families(d, K, u, lam, out):
         pair_scalar_family(d, K + 1, K + 1, K + 1, u, lam, out)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _h(k, d):
-    return math.exp(math.lgamma(k + d / 2.0) - math.lgamma(k + 1.0) - math.lgamma(d / 2.0))
+    """Norm h_k = (d/2)_k/k! of the scalar Sonine polynomial of order k."""
+    out = 1.0
+    for j in range(k):
+        out *= d / 2.0 + j
+    for j in range(1, k + 1):
+        out /= j
+    return out
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def hcs_residual(d, K, closure, x1, gamma, a, mu12, mu21, s11, s22, alpha12, fself, res):
     r"""Residual of the HCS equations of order ``K`` at temperature ratio ``gamma``.
 
@@ -166,7 +173,7 @@ def hcs_residual(d, K, closure, x1, gamma, a, mu12, mu21, s11, s22, alpha12, fse
     return zeta[0], zeta[1]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _pack(s, a, K, z):
     z[0] = s
     for i in range(2):
@@ -174,7 +181,7 @@ def _pack(s, a, K, z):
             z[1 + i * K + (k - 2)] = a[i, k]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _unpack(z, K, a):
     s = z[0]
     for i in range(2):
@@ -185,14 +192,14 @@ def _unpack(z, K, a):
     return s
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _residual_z(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, res):
     a = np.zeros((2, K + 2)) * (z[0] * 0.0 + 1.0)
     s = _unpack(z, K, a)
     return hcs_residual(d, K, closure, x1, np.exp(s), a, mu12, mu21, s11, s22, alpha12, fself, res)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _jacobian(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, J):
     n = 2 * K + 1
     h = 1e-30
@@ -206,7 +213,7 @@ def _jacobian(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, J):
         zc[c] = z[c]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _newton(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, maxit):
     """Damped Newton on z = (ln gamma, a); returns (converged, iterations)."""
     n = 2 * K + 1
@@ -219,9 +226,8 @@ def _newton(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, maxit):
         if not math.isfinite(nr):
             return False, it
         _jacobian(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, J)
-        try:
-            dz = np.linalg.solve(J, -r)
-        except Exception:  # singular Jacobian
+        dz = -r.copy()
+        if _lu_solve(J.copy(), dz) == 0.0:  # singular Jacobian
             return False, it
         step = 1.0
         accepted = False
@@ -244,7 +250,7 @@ def _newton(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, maxit):
     return False, maxit
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def self_families(d, K, alpha11, alpha22):
     """Like-particle families of both species (they depend only on :math:`\\alpha_{ii}`)."""
     nk = K + 2
@@ -257,7 +263,7 @@ def self_families(d, K, alpha11, alpha22):
     return fself
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def solve_hcs_order(d, K, closure, x1, mu12, mu21, s11, s22, alpha11, alpha22, alpha12, s0, a0,
                     out, a_out, da_out):
     r"""Solve the HCS of order ``K`` (closure ``closure``); fill the outputs.
@@ -327,7 +333,9 @@ def solve_hcs_order(d, K, closure, x1, mu12, mu21, s11, s22, alpha11, alpha22, a
     rx = np.empty(n)
     for k in range(n):
         rx[k] = rc[k].imag / h
-    dz = np.linalg.solve(J, -rx)
+    dz = -rx
+    if _lu_solve(J.copy(), dz) == 0.0:
+        ok = False
     # total derivative of zeta1 = partial along x1 + along z
     zcz = z.astype(np.complex128)
     dzeta = zc1.imag / h
@@ -362,7 +370,7 @@ _Y_SCAN = 80.0          # beyond y = 80 the Maxwellian weight is below e^-80 y^(
 _N_SCAN = 160
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _pi_poly(d, a, K, y, L):
     laguerre_all(d / 2.0 - 1.0, y, K + 2, L)
     s = 1.0
@@ -371,7 +379,7 @@ def _pi_poly(d, a, K, y, L):
     return s
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def negative_fraction(d, a, K):
     r"""Fraction of the particles of one species in the negative part of its truncated HCS
     distribution.

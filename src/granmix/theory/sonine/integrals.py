@@ -73,7 +73,7 @@ __all__ = ["perp_tables", "pair_transport_families", "pair_scalar_family", "node
            "nodes_scalar"]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def perp_tables(beta, n):
     r"""Perpendicular Laguerre moments for :math:`R\sim\mathrm{Gamma}(\beta+1)`.
 
@@ -113,7 +113,7 @@ def nodes_scalar(K, M1, M2):
     return K + M1 + M2 + 1
 
 
-@numba.njit(cache=True, fastmath={"contract", "nsz"})
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "nsz"})
 def pair_transport_families(d, N, M, q2, lam, VL, VM, TL, TM):
     r"""Vector and tensor families of one ordered pair, orders ``k, l < N``, ``m <= M``.
 
@@ -303,7 +303,7 @@ def pair_transport_families(d, N, M, q2, lam, VL, VM, TL, TM):
                 TM[m, k, l] = st
 
 
-@numba.njit(cache=True, fastmath={"contract", "nsz"})
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "nsz"})
 def pair_scalar_family(d, K, M1, M2, q2, lam, SS):
     r"""Scalar family ``SS[k, m, n]`` (``k <= K``, ``m <= M1``, ``n <= M2``) of one pair.
 

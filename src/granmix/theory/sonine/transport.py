@@ -77,7 +77,7 @@ SCHEME_GMD06 = 1
 
 #: names of the entries of ``out`` filled by :func:`solve_transport`
 TRANSPORT_OUTPUTS = ("D_star", "Dp_star", "Dprime_star", "K_dpp", "K_l", "K_lam", "eta_r",
-                     "vector_singular", "heat_singular", "tensor_singular")
+                     "vector_singular", "heat_singular", "tensor_singular", "nu_star")
 
 
 def _source_rules():
@@ -100,12 +100,18 @@ def source_rule(d):
     return SRC_X[int(d) - 2], SRC_W[int(d) - 2]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _norm(k, r, d):
-    return math.exp(math.lgamma(k + d / 2.0 + r) - math.lgamma(k + 1.0) - math.lgamma(d / 2.0))
+    """Norm (d/2)_{k+r}/k! of the Sonine function of order k and rank r (basis.sonine_norm)."""
+    out = 1.0
+    for j in range(k + r):
+        out *= d / 2.0 + j
+    for j in range(1, k + 1):
+        out /= j
+    return out
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def make_workspace(N, M):
     """Work arrays of :func:`solve_transport` for orders ``N``, ``M`` (reuse across points).
 
@@ -120,7 +126,7 @@ def make_workspace(N, M):
     return fs, fc, mon, cache
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _pair(d, N, M, u, lam, cf, fam, mon):
     C, D, L = cf
     if C.shape[0] > 0 and LAM_MIN <= lam <= LAM_MAX:
@@ -129,7 +135,7 @@ def _pair(d, N, M, u, lam, cf, fam, mon):
         pair_transport_families(d, N, M, u, lam, fam[0], fam[1], fam[2], fam[3])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def collision_matrices(d, N, M, x, theta, s, alpha_self, alpha12, mu_ji, aref, cf, ws):
     r"""Reduced collision matrices of the vector and tensor problems, shape (2N, 2N).
 
@@ -208,7 +214,7 @@ def collision_matrices(d, N, M, x, theta, s, alpha_self, alpha12, mu_ji, aref, c
     return LV, LT
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def source_vectors(d, N, M, x, gamma, theta, dgamma, mass_over_mbar, aref, daref, qx, qw):
     r"""Reduced sources of the four problems, each of length 2N (rows as in the matrices).
 
@@ -270,7 +276,7 @@ def source_vectors(d, N, M, x, gamma, theta, dgamma, mass_over_mbar, aref, daref
     return SA, SB, SC, SD
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _time_matrix(N, s_x, r):
     """Projected (T d_T + p d_p): diag (s_x + k + r), sub-diagonal -k, per species block."""
     D = np.zeros((2 * N, 2 * N))
@@ -282,7 +288,7 @@ def _time_matrix(N, s_x, r):
     return D
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _lu_solve(M, rhs):
     """Solve ``M x = rhs`` by LU with partial pivoting (``M``, ``rhs`` are overwritten;
     ``rhs`` holds the solution).  Returns the sign of det(M) (0.0 if singular)."""
@@ -325,7 +331,7 @@ def _lu_solve(M, rhs):
     return sign
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _constrain(M, S, N, w1, w2, offset):
     """Replace row ``offset + N`` (species 2, order 0) by the momentum constraint."""
     for k in range(M.shape[1]):
@@ -335,7 +341,7 @@ def _constrain(M, S, N, w1, w2, offset):
     S[offset + N] = 0.0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def solve_transport(d, N, scheme, M, x1, mass_ratio, mu12, mu21, s11, s22, alpha11, alpha22,
                     alpha12, gamma1, gamma2, zeta, dzeta, dgamma1, dgamma2, aref, daref, cf, ws, out):
     r"""Solve the order-``N`` Chapman–Enskog problem; fill ``out`` (:data:`TRANSPORT_OUTPUTS`).
@@ -463,6 +469,8 @@ def solve_transport(d, N, scheme, M, x1, mass_ratio, mu12, mu21, s11, s22, alpha
     for i in range(2):
         eta += x[i] * g[i] * g[i] * 0.5 * mu_ji[i] * dd[i * Nt]
     out[6] = -eta
+    # first-Sonine mass-flux frequency: the order-0 operator on the momentum-constrained unknowns
+    out[10] = LV[0, 0] - LV[0, Nv] * w1 / w2
     out[7] = 1.0 if vec_bad else 0.0
     out[8] = 1.0 if heat_bad else 0.0
     out[9] = 1.0 if ten_bad else 0.0
