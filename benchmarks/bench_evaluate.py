@@ -49,10 +49,12 @@ def scalar_point(mu, om, x1, a11, a22, a12, cum, d=3):
     granmix's own stages run uncompiled (``hcs_state``: complex-step x1-derivatives;
     ``transport_stage``: every reduced transport coefficient)."""
 
+    m = mixture(mu, om, x1, a11, a22, a12, float(d))
+
     def f(s):
         g = math.exp(s)
-        c1, c2 = cumulants_for_gamma(g, x1, mu, om, a11, a22, a12, d) if cum else (0.0, 0.0)
-        z1, z2 = partial_cooling_rates(g, x1, mu, om, a11, a22, a12, c1, c2, d)
+        c1, c2 = cumulants_for_gamma(m, g, d) if cum else (0.0, 0.0)
+        z1, z2 = partial_cooling_rates(m, g, c1, c2, d)
         return float(z1 - z2)
 
     lo, hi = -1.0, 1.0
@@ -61,7 +63,6 @@ def scalar_point(mu, om, x1, a11, a22, a12, cum, d=3):
     while f(hi) < 0:
         hi *= 2
     g = math.exp(brentq(f, lo, hi, xtol=1e-14))
-    m = mixture(mu, om, x1, a11, a22, a12, float(d))
     h = hcs_state(m, g, float(d), int(cum), False)
     t, status = transport_stage(m, h, float(d), 0)
     return h, t, status

@@ -124,8 +124,9 @@ def test_equipartition_option():
     r = granmix.evaluate(4.0, 1.0, 0.2, alpha=0.7, equipartition=True, cumulants=False)
     assert float(r["gamma"]) == 1.0 and float(r["dgamma_dx1"]) == 0.0
     from granmix.theory.hcs import partial_cooling_rates
+    from granmix.theory.parameters import mixture
 
-    z1, z2 = partial_cooling_rates(1.0, 0.2, 4.0, 1.0, 0.7, 0.7, 0.7, 0.0, 0.0, 3)
+    z1, z2 = partial_cooling_rates(mixture(4.0, 1.0, 0.2, 0.7, 0.7, 0.7, 3), 1.0, 0.0, 0.0, 3)
     assert float(r["zeta_star"]) == pytest.approx(0.2 * z1 + 0.8 * z2, rel=1e-14)
     full = granmix.evaluate(4.0, 1.0, 0.2, alpha=0.7, cumulants=False)
     assert abs(float(full["Dprime_star"]) - float(r["Dprime_star"])) > 1e-3  # Fig. 3: gamma matters

@@ -89,7 +89,7 @@ def test_onsager_json_matches_api(capsys):
     assert code == 0 and err == ""
     data = json.loads(out)
     r = granmix.evaluate(2, 1.5, 0.3, 0.8, 0.9, 0.7)
-    c = onsager.phenomenological_coefficients(r)
+    c = granmix.api.onsager_coefficients(r)
     for k in ("L11", "L12", "L21", "L22", "L1q", "Lq1", "Lq2", "Lqq", "C_p", "C_p_prime"):
         assert data["outputs"][k] == pytest.approx(float(c[k]), rel=1e-14), k
     for k in ("P", "Q", "R", "P_full", "R_full"):

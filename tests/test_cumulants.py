@@ -13,6 +13,7 @@ import pytest
 
 import granmix
 from granmix.theory.hcs import cumulants_for_gamma, one_component_cumulant
+from granmix.theory.parameters import mixture
 
 
 def bdks(alpha, d, m, sigma, T):
@@ -48,7 +49,7 @@ def test_one_component_limit_with_cumulants(d):
 def test_seed_one_component_cumulant_formula():
     """GMD06 (2.25): c = 32(1-a)(1-2a^2)/[81 - 17a + 30a^2(1-a)] in d = 3."""
     a = np.linspace(0.05, 1, 40)
-    c1, c2 = cumulants_for_gamma(1.0, 0.37, 1.0, 1.0, a, a, a, 3)
+    c1, c2 = cumulants_for_gamma(mixture(1.0, 1.0, 0.37, a, a, a, 3), 1.0, 3)
     expected = 32 * (1 - a) * (1 - 2 * a**2) / (81 - 17 * a + 30 * a**2 * (1 - a))
     np.testing.assert_allclose(c1, expected, rtol=1e-13, atol=1e-16)
     np.testing.assert_allclose(c2, expected, rtol=1e-13, atol=1e-16)

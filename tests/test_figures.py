@@ -108,10 +108,9 @@ def test_fig10_modes_are_eigenvalues_and_k0_limit(drawn):
     rows = read_csv(out / "fig10.csv")
     r = granmix.evaluate(4.0, 1.0, 0.2, alpha=0.9)
     zeta, eta = float(r["zeta_star"]), float(r["eta_star"])
-    M0, M1, M2 = stability.hydrodynamic_matrices(0.2, 4.0, zeta, float(r["dzeta_dx1"]), float(r["D_star"]),
-                                                 float(r["Dprime_star"]), float(r["Dp_star"]),
-                                                 float(r["Dpp_star"]), float(r["L_star"]),
-                                                 float(r["lambda_star"]), eta)
+    M0, M1, M2 = stability.hydrodynamic_matrices(stability.HydroCoefficients(
+        0.2, 4.0, zeta, float(r["dzeta_dx1"]), float(r["D_star"]), float(r["Dprime_star"]), float(r["Dp_star"]),
+        float(r["Dpp_star"]), float(r["L_star"]), float(r["lambda_star"]), eta))
     for i in (0, 40, 300, len(rows) - 1):
         k = float(rows[i]["k"])
         ev = np.linalg.eigvals(M0 + 1j * k * M1 + k * k * M2)

@@ -10,6 +10,7 @@ from granmix.theory.hcs import (
     quasielastic_temperature_ratio,
     species_temperature_ratios,
 )
+from granmix.theory.parameters import mixture
 
 
 def ev(*args, **kw):
@@ -84,15 +85,14 @@ def test_quasielastic_temperature_ratio_a02(d):
     for eps in (1e-3, 1e-4):
         a11, a22, a12 = 1 - eps * w
         g = ev(mu, om, x1, a11, a22, a12, dimension=d)["gamma"].values
-        qe = quasielastic_temperature_ratio(x1, mu, om, a11, a22, a12, d=d)
-        assert np.all(np.abs(qe - 1) > 0) or True
+        qe = quasielastic_temperature_ratio(mixture(mu, om, x1, a11, a22, a12, d))
         errs.append(np.abs(g - qe))
     ratio = errs[1] / errs[0]
     assert np.all(ratio < 0.02), ratio  # eps^2 scaling gives 0.01
     # and the linear coefficient itself is resolved: relative error of (gamma-1) ~ eps
     a11, a22, a12 = 1 - 1e-5 * w
     g = ev(mu, om, x1, a11, a22, a12, dimension=d)["gamma"].values
-    qe = quasielastic_temperature_ratio(x1, mu, om, a11, a22, a12, d=d)
+    qe = quasielastic_temperature_ratio(mixture(mu, om, x1, a11, a22, a12, d))
     np.testing.assert_allclose(g - 1, qe - 1, rtol=1e-3)
 
 
@@ -115,7 +115,7 @@ def test_gamma_solves_the_cooling_condition():
     mu, om, x1 = 10 ** rng.uniform(-3, 3, k), 10 ** rng.uniform(-1, 1, k), rng.uniform(1e-4, 1 - 1e-4, k)
     a11, a22, a12 = rng.uniform(0.05, 1, (3, k))
     r = ev(mu, om, x1, a11, a22, a12)
-    z1, z2 = partial_cooling_rates(r["gamma"].values, x1, mu, om, a11, a22, a12, 0.0, 0.0, 3)
+    z1, z2 = partial_cooling_rates(mixture(mu, om, x1, a11, a22, a12, 3), r["gamma"].values, 0.0, 0.0, 3)
     assert np.all(np.abs(z1 - z2) <= 1e-11 * (np.abs(z1) + np.abs(z2)) + 1e-15)
     g1, g2 = species_temperature_ratios(r["gamma"].values, x1)
     np.testing.assert_allclose(x1 * g1 + (1 - x1) * g2, 1.0, rtol=1e-14)
@@ -141,6 +141,6 @@ def test_temperature_ratio_never_fails_on_the_parameter_grid(d, cumulants):
     assert np.all(np.isfinite(r["gamma"].values))
     c1 = r["c1"].values if cumulants else 0.0
     c2 = r["c2"].values if cumulants else 0.0
-    z1, z2 = partial_cooling_rates(r["gamma"].values, x1, mu, om, a11, a22, a12, c1, c2, d)
+    z1, z2 = partial_cooling_rates(mixture(mu, om, x1, a11, a22, a12, d), r["gamma"].values, c1, c2, d)
     # reduced rates are O(1); at alpha = 1 both vanish, hence the absolute floor
     assert np.all(np.abs(z1 - z2) <= 1e-9 * (np.abs(z1) + np.abs(z2)) + 1e-14)

@@ -108,14 +108,17 @@ def test_reduced_onsager_forms_reduce_to_first_sonine_measures():
     zeta, nu, D, Dp = rng.uniform(0.05, 0.5, 20), rng.uniform(1, 2, 20), rng.uniform(0.3, 1, 20), rng.normal(0, 0.3, 20)
     Dpr = -zeta / (2 * nu) * Dp
     mu12, mu21 = mu / (1 + mu), 1 / (1 + mu)
+    zero = 0.0 * mu
+    h = HCSState(g1 / g2, g1, g2, zeta, zero, zero, zero, zero, zero, zero, zero, zero)
     for d in (2, 3):
+        m = mixture(mu, 1.0, x1, 0.9, 0.9, 0.9, d)
         fac = (d + 2) / 2 * (g1 / mu12 - g2 / mu21)
-        P = onsager.onsager_p(x1, mu, g1, g2, zeta, nu, D, Dp, d)
-        np.testing.assert_allclose(onsager.onsager_dufour_violation_reduced(mu, x1, D, Dpr, fac * D, d), P,
+        t = Transport(nu, D, Dp, Dpr, fac * D, fac * Dp, zero, zero)  # first-Sonine D'', L
+        P = onsager.onsager_p(m, h, t, d)
+        np.testing.assert_allclose(onsager.onsager_dufour_violation_reduced(m, t, d), P, rtol=1e-12, atol=1e-14)
+        q = onsager.onsager_q(m, t)
+        np.testing.assert_allclose(onsager.pressure_violation_reduced(m, t, q, d), onsager.onsager_r(mu, g1, g2, q),
                                    rtol=1e-12, atol=1e-14)
-        q = onsager.onsager_q(x1, mu, D, Dp)
-        np.testing.assert_allclose(onsager.pressure_violation_reduced(mu, x1, q, fac * Dp, fac * D, d),
-                                   onsager.onsager_r(mu, g1, g2, q), rtol=1e-12, atol=1e-14)
 
 
 @pytest.mark.parametrize("units", [dict(n=1e300, sigma2=1e-200), dict(n=1e300, sigma2=1e-150),

@@ -5,6 +5,7 @@ import pytest
 
 import granmix
 from granmix.analyses.onsager import (
+    Coefficients,
     onsager_dufour_violation,
     onsager_r,
     onsager_r_printed,
@@ -12,6 +13,9 @@ from granmix.analyses.onsager import (
     pressure_coefficient_cp,
     pressure_coefficient_cp_prime,
 )
+from granmix.api import onsager_coefficients
+from granmix.inputs import Units
+from granmix.theory.parameters import mixture
 from reference import chapman_cowling as cc
 
 RNG = np.random.default_rng(44)
@@ -60,14 +64,14 @@ def test_general_conditions_reduce_to_4_13_4_15(d):
     r = granmix.evaluate(mu, om, x1, a11, a22, a12, m2=1.3, sigma2=0.7, n=2.0, T=0.6, dimension=d)
     dpp, L, nu0, m1 = _first_sonine_heat(r, d)
     m2, n, T = 1.3, 2.0, 0.6
-    rho = n * (x1 * m1 + (1 - x1) * m2)
-    p = n * T
     D, Dp, Dpr = (np.asarray(r[k]) for k in ("D", "Dp", "Dprime"))
-    P = onsager_dufour_violation(dpp, D, Dpr, rho, n, T, m1, m2, x1, nu0, d)
+    first = Coefficients(D, Dp, Dpr, dpp, L)  # the first-Sonine heat flux
+    m, u = mixture(mu, om, x1, a11, a22, a12, d), Units(m2, 0.7, n, T)
+    P = onsager_dufour_violation(first, m, u, d)
     np.testing.assert_allclose(P, r["P"], rtol=1e-10, atol=1e-14)
-    cp = pressure_coefficient_cp(Dp, D, rho, p, m1, m2, x1, n)
+    cp = pressure_coefficient_cp(first, m, u)
     np.testing.assert_allclose(cp * nu0, r["Q"], rtol=1e-10, atol=1e-14)
-    cpp = pressure_coefficient_cp_prime(L, dpp, cp, T, p, rho, m1, m2, x1, n, d)
+    cpp = pressure_coefficient_cp_prime(first, cp, m, u, d)
     R = 2 / (d + 2) * (m1 + m2) * nu0 / T * cpp
     np.testing.assert_allclose(R, r["R"], rtol=1e-9, atol=1e-14)
     # the printed (4.15) is a different function of the state (erratum E7)
@@ -79,7 +83,12 @@ def test_reciprocal_relation_L12_equals_L21_always():
     mu, om, x1, a11, a22, a12 = _random(25)
     for cum in (False, True):
         r = granmix.evaluate(mu, om, x1, a11, a22, a12, m2=0.8, sigma2=1.2, cumulants=cum)
-        c = phenomenological_coefficients(r)
+        c = onsager_coefficients(r)
+        # the same from the two evaluations, by hand
+        swapped = granmix.evaluate(1 / mu, 1 / om, 1 - x1, a22, a11, a12, m2=0.8 * mu, sigma2=1.2 * om, cumulants=cum)
+        same = phenomenological_coefficients(r, swapped)
+        for k in c:
+            np.testing.assert_array_equal(c[k], same[k])
         np.testing.assert_allclose(c["L12"], c["L21"], rtol=1e-10)
         np.testing.assert_allclose(c["Lq2"], -c["Lq1"], rtol=1e-9, atol=1e-14)
 

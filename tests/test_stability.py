@@ -6,6 +6,7 @@ import pytest
 import granmix
 from granmix.analyses.stability import (
     characteristic_coefficients,
+    hydro_coefficients,
     hydrodynamic_matrices,
     longitudinal_matrix_entries,
     longitudinal_modes,
@@ -25,9 +26,7 @@ def _states(k=12, d=3, cumulants=False):
 
 
 def _args(r):
-    keys = ("input_x1", "input_mass_ratio", "zeta_star", "dzeta_dx1", "D_star", "Dprime_star", "Dp_star",
-            "Dpp_star", "L_star", "lambda_star", "eta_star")
-    return [np.asarray(r[k]) for k in keys]
+    return hydro_coefficients(r)
 
 
 @pytest.mark.parametrize("d", [3, 2])
@@ -42,11 +41,11 @@ def test_k0_modes_5_14(d):
 
 def test_characteristic_polynomial_matches_eigenvalues():
     r = _states()
-    M0, M1, M2 = hydrodynamic_matrices(*_args(r))
-    ent = longitudinal_matrix_entries(*_args(r), 3)
+    M0, M1, M2 = hydrodynamic_matrices(_args(r))
+    ent = longitudinal_matrix_entries(_args(r), 3)
     for k in (0.05, 0.3, 1.0, 2.5):
         M = M0 + 1j * k * M1 + k**2 * M2
-        coeffs = characteristic_coefficients(k, *ent)
+        coeffs = characteristic_coefficients(k, ent)
         for i in range(M.shape[0]):
             poly = np.poly(np.linalg.eigvals(M[i]))
             np.testing.assert_allclose(poly[1:].real, [c[i] for c in coeffs], rtol=1e-9, atol=1e-12)
@@ -60,7 +59,7 @@ def test_critical_wavenumbers_by_eigenvalues(cumulants):
     kperp = np.asarray(r["k_perp_c"])
     z, eta = np.asarray(r["zeta_star"]), np.asarray(r["eta_star"])
     np.testing.assert_allclose(transverse_mode(kperp, z, eta), 0.0, atol=1e-14)
-    M0, M1, M2 = hydrodynamic_matrices(*_args(r))
+    M0, M1, M2 = hydrodynamic_matrices(_args(r))
     for i in range(len(kpar)):
         def growth(k):
             return np.max(np.linalg.eigvals(M0[i] + 1j * k * M1[i] + k**2 * M2[i]).real)
@@ -88,7 +87,7 @@ def test_modes_are_continuous_in_k():
     assert np.all(np.abs(s[10].imag) < 1e-12)
     assert np.sum(np.abs(s[100].imag) > 0.1) == 2
     # eigenvectors solve the eigenproblem
-    M0, M1, M2 = hydrodynamic_matrices(*_args(r))
+    M0, M1, M2 = hydrodynamic_matrices(_args(r))
     kk = k[300]
     M = M0 + 1j * kk * M1 + kk**2 * M2
     np.testing.assert_allclose(M @ v[300], v[300] * s[300], atol=1e-10)

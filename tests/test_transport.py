@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import granmix
-from granmix.theory.transport import heat_flux_matrix, heat_flux_solve
+from granmix.theory.transport import HeatSources, SpeciesMatrix, heat_flux_matrix, heat_flux_solve
 from reference import chapman_cowling as cc
 from reference.seed_appendix import coefficients as seed_coefficients
 from reference.seed_appendix import explicit_sonine
@@ -140,8 +140,9 @@ def test_heat_flux_solve_matches_explicit_forms_and_dense_solve():
         nu12, nu21 = rng.uniform(-0.8, 0.3, 2)
         z, dz = rng.uniform(0.0, 0.5), rng.uniform(-0.5, 0.5)
         Y = rng.normal(size=6)
-        blk = np.array(heat_flux_solve(nu11, nu12, nu21, nu22, z, dz, *Y)[:6])
-        dense = np.linalg.solve(heat_flux_matrix(nu11, nu12, nu21, nu22, z, dz), Y)
+        nu = SpeciesMatrix(nu11, nu12, nu21, nu22)
+        blk = np.array(heat_flux_solve(nu, z, dz, HeatSources(*Y))[:6])
+        dense = np.linalg.solve(heat_flux_matrix(nu, z, dz), Y)
         np.testing.assert_allclose(blk, dense, rtol=1e-11, atol=1e-13)
         d1, l1, la1 = explicit_sonine(nu11, nu12, nu21, nu22, z, dz, Y)
         np.testing.assert_allclose(blk[[0, 2, 4]], [float(d1), float(l1), float(la1)], rtol=1e-11, atol=1e-13)
@@ -162,5 +163,5 @@ def test_explicit_forms_on_physical_states():
 
 def test_heat_flux_solve_broadcasts():
     nu = np.linspace(1, 2, 5)
-    out = heat_flux_solve(nu, -0.1, -0.2, nu[::-1], 0.1, 0.05, 1.0, 0.0, 0.0, 0.0, -1.0, -1.0)
+    out = heat_flux_solve(SpeciesMatrix(nu, -0.1, -0.2, nu[::-1]), 0.1, 0.05, HeatSources(1.0, 0.0, 0.0, 0.0, -1.0, -1.0))
     assert all(np.shape(o) == (5,) for o in out)

@@ -17,7 +17,7 @@ from .inputs import INPUT_SPECS
 from .models import Approximation
 from . import kernel as _kernel
 
-__all__ = ["evaluate", "Approximation", "OUTPUT_NAMES", "INPUT_NAMES", "OUTPUT_META"]
+__all__ = ["evaluate", "onsager_coefficients", "Approximation", "OUTPUT_NAMES", "INPUT_NAMES", "OUTPUT_META"]
 
 INPUT_NAMES = inputs.INPUT_NAMES
 OUTPUT_NAMES = ("status",) + _kernel.OUTPUTS
@@ -139,3 +139,33 @@ def evaluate(
     attrs["source"] = ("granmix: Garzó, Montanero & Dufty, Phys. Fluids 18, 083305 (2006) "
                        "and docs/theory.md")
     return xr.Dataset(data_vars, coords=coords, attrs=attrs)
+
+
+def onsager_coefficients(result) -> xr.Dataset:
+    r"""Onsager phenomenological coefficients (GMD06 (4.6)–(4.9)) of an :func:`evaluate` result.
+
+    Evaluates the same states with the species labels exchanged (same approximation) and
+    passes both to :func:`granmix.analyses.onsager.phenomenological_coefficients`, so that
+    :math:`L_{12} = L_{21}` is a test of the computed coefficients, not an assumption.
+
+    Parameters
+    ----------
+    result : xarray.Dataset
+        Output of :func:`evaluate`.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``L11, L12, L21, L22, L1q, Lq1, Lq2, Lqq, C_p, C_p_prime``.
+
+    Examples
+    --------
+    >>> c = onsager_coefficients(evaluate(4, 1, 0.2, alpha=0.8))
+    >>> bool(abs(float(c["L12"] - c["L21"])) < 1e-12 * abs(float(c["L11"])))
+    True
+    """
+    from .analyses.onsager import phenomenological_coefficients
+
+    values = {k: np.asarray(result["input_" + k]) for k in INPUT_NAMES}
+    swapped = evaluate(**inputs.relabelled(values), model=Approximation.from_attrs(result.attrs))
+    return phenomenological_coefficients(result, swapped)

@@ -195,8 +195,8 @@ def test_comparison_pinpoints_a_perturbed_c_term(solved, monkeypatch):
 
     orig = C.heat_frequency_self
 
-    def perturbed(x_i, x_j, s_ii, theta_i, theta_j, alpha_ii, alpha_ij, mu_ji, c_i, c_j, d):
-        return orig(x_i, x_j, s_ii, theta_i, theta_j, alpha_ii, alpha_ij, mu_ji, c_i, c_j, d) + 1e-6 * x_j * c_j
+    def perturbed(p, d):
+        return orig(p, d) + 1e-6 * p.x_j * p.c_j
 
     monkeypatch.setattr(C, "heat_frequency_self", perturbed)
     mix, sol = solved[(3, True)][0]

@@ -573,43 +573,32 @@ def compare_granmix(mix: Mixture, sol=None) -> dict:
 
 def _gm_collision(mix: Mixture, gamma, ca, cb):
     """granmix.theory.collision / granmix.theory.hcs functions at (γ, c1, c2), same keys as
-    :meth:`Mixture.reduced_frequencies`.  The pieces are isolated through the arguments:
-    self parts ∝ s_ii (size factor), the F part of τ_ij ∝ x_j; e.g. for ν_11
-    self = f(s11) − f(s11 = 0), cross = f(s11 = 0)."""
+    :meth:`Mixture.reduced_frequencies`.  The pieces are isolated through the fields of the
+    granmix pair record: self parts ∝ s_ii (size factor), the F part of τ_ij ∝ x_j; e.g. for
+    ν_11 self = f(s11) − f(s11 = 0), cross = f(s11 = 0)."""
     from granmix.theory import collision as C, hcs as H
-    from granmix.theory.parameters import mass_fractions, size_factors
+    from granmix.theory.parameters import mixture, swapped
 
-    x1 = float(mix.x1)
-    x2 = 1 - x1
     dd = int(mix.dim)
-    mu12, mu21 = mass_fractions(float(mix.mu))
-    s11, s22 = size_factors(float(mix.omega), dd)
-    g1, g2 = H.species_temperature_ratios(float(gamma), x1)
-    t1, t2 = H.theta_parameters(g1, g2, mu12, mu21)
-    a11, a22, a12 = float(mix.a11), float(mix.a22), float(mix.a12)
-    ca, cb = float(ca), float(cb)
-    out = {"nu_star": C.mass_collision_frequency(x1, mu12, mu21, a12, t1, t2, ca, cb, dd)}
-    sp_ = {"1": (x1, x2, s11, t1, t2, a11, mu12, mu21, ca, cb),
-           "2": (x2, x1, s22, t2, t1, a22, mu21, mu12, cb, ca)}
-    for a, b in (("1", "2"), ("2", "1")):
-        xi, xj, sii, ti, tj, aii, muij, muji, ci, cj = sp_[a]
-        nu = lambda s_, xj_=xj: C.heat_frequency_self(xi, xj_, s_, ti, tj, aii, a12, muji, ci, cj, dd)  # noqa
-        lam = lambda s_, xj_=xj: C.viscosity_frequency_self(xi, xj_, s_, ti, tj, aii, a12, muji, ci, cj, dd)  # noqa
-        tau = lambda s_, xj_=xj: C.heat_mass_coupling(xi, xj_, s_, muij, muji, aii, a12, ti, tj, ci, cj, dd)  # noqa
-        out[f"nu{a}{a}"] = nu(sii)
-        out[f"nu{a}{a}.cross"] = nu(0.0)
-        out[f"nu{a}{a}.self"] = nu(sii) - nu(0.0)
-        out[f"lambda{a}{a}"] = lam(sii)
-        out[f"lambda{a}{a}.cross"] = lam(0.0)
-        out[f"lambda{a}{a}.self"] = lam(sii) - lam(0.0)
-        out[f"tau{a}{b}"] = tau(sii)
-        out[f"tau{a}{b}.self"] = tau(sii) - tau(0.0)
-        out[f"tau{a}{b}.G"] = tau(0.0, 0.0)
-        out[f"tau{a}{b}.F"] = tau(0.0) - tau(0.0, 0.0)
-        out[f"nu{a}{b}"] = C.heat_frequency_cross(xj, muij, muji, a12, ti, tj, ci, dd)
-        out[f"lambda{a}{b}"] = C.viscosity_frequency_cross(xj, muij, muji, a12, ti, tj, ci, dd)
-        out[f"zeta{a}{a}"] = H.cooling_rate_self(xi, sii, ti, aii, ci, dd)
-        out[f"zeta{a}{b}"] = H.cooling_rate_cross(xj, muji, a12, ti, tj, ci, cj, dd)
+    m = mixture(float(mix.mu), float(mix.omega), float(mix.x1), float(mix.a11), float(mix.a22), float(mix.a12), dd)
+    p12 = H.hcs_pair(m, float(gamma), float(ca), float(cb))
+    out = {"nu_star": C.mass_collision_frequency(p12, dd)}
+    for a, b, p in (("1", "2", p12), ("2", "1", swapped(p12))):
+        no_self = p._replace(s_ii=0.0)
+        bare = p._replace(s_ii=0.0, x_j=0.0)
+        for key, fn in (("nu", C.heat_frequency_self), ("lambda", C.viscosity_frequency_self)):
+            out[f"{key}{a}{a}"] = fn(p, dd)
+            out[f"{key}{a}{a}.cross"] = fn(no_self, dd)
+            out[f"{key}{a}{a}.self"] = fn(p, dd) - fn(no_self, dd)
+        tau = C.heat_mass_coupling
+        out[f"tau{a}{b}"] = tau(p, dd)
+        out[f"tau{a}{b}.self"] = tau(p, dd) - tau(no_self, dd)
+        out[f"tau{a}{b}.G"] = tau(bare, dd)
+        out[f"tau{a}{b}.F"] = tau(no_self, dd) - tau(bare, dd)
+        out[f"nu{a}{b}"] = C.heat_frequency_cross(p, dd)
+        out[f"lambda{a}{b}"] = C.viscosity_frequency_cross(p, dd)
+        out[f"zeta{a}{a}"] = H.cooling_rate_self(p, dd)
+        out[f"zeta{a}{b}"] = H.cooling_rate_cross(p, dd)
     return out
 
 
@@ -658,9 +647,12 @@ def compare_cumulants(mix: Mixture, gamma) -> dict:
     """(c1, c2) at a given γ: this derivation vs granmix.theory.hcs.cumulants_for_gamma."""
     from granmix.theory import hcs as H
 
+    from granmix.theory.parameters import mixture
+
     ca, cb = mix.cumulants_at(mix.x1, gamma)
-    g1, g2 = H.cumulants_for_gamma(float(gamma), float(mix.x1), float(mix.mu), float(mix.omega),
-                                   float(mix.a11), float(mix.a22), float(mix.a12), int(mix.dim))
+    m = mixture(float(mix.mu), float(mix.omega), float(mix.x1), float(mix.a11), float(mix.a22), float(mix.a12),
+                int(mix.dim))
+    g1, g2 = H.cumulants_for_gamma(m, float(gamma), int(mix.dim))
     return {"c1": rel(ca, g1, 1e-3), "c2": rel(cb, g2, 1e-3)}
 
 
@@ -707,7 +699,7 @@ def compare_assembly(mix: Mixture, sol=None) -> dict:
     for nm, K in (("Dpp", hf.Dpp_k), ("L", hf.L_k), ("lambda", hf.lambda_k)):
         out[f"heat_flux_stage: combination ({nm})"] = rel(sol[nm], K * pre[nm])
     # Lambda = heat_flux_matrix (the NumPy form of the matrix the stage solves by blocks)
-    Lam = TR.heat_flux_matrix(col.nu11, col.nu12, col.nu21, col.nu22, z, dz)
+    Lam = TR.heat_flux_matrix(TR.SpeciesMatrix(col.nu11, col.nu12, col.nu21, col.nu22), z, dz)
     mine = np.array([[f(red["Lam"][r, c]) for c in range(6)] for r in range(6)])
     out["heat_flux_matrix (Lambda)"] = float(np.max(np.abs(mine - Lam)) / np.max(np.abs(mine)))
     # viscosity stage

@@ -25,6 +25,7 @@ from .onsager import (
     pressure_violation_reduced,
 )
 from .stability import (
+    HydroCoefficients,
     characteristic_coefficients,
     hurwitz_margins,
     longitudinal_matrix_entries,
@@ -54,7 +55,7 @@ class Analyses(NamedTuple):
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
 def _hurwitz(k, ent):
-    a3, a2, a1, a0 = characteristic_coefficients(k, *ent)
+    a3, a2, a1, a0 = characteristic_coefficients(k, ent)
     return hurwitz_margins(a3, a2, a1, a0)
 
 
@@ -146,15 +147,14 @@ def longitudinal_critical_wavenumber(ent, k_scale):
 def analyses_stage(m, h, t, r, d):
     """Onsager measures and stability thresholds, ``(Analyses, status)``; flags
     ``stability_unbounded`` (a longitudinal mode still grows at large k)."""
-    mu = m.mass_ratio
-    x1 = m.x1
-    q = onsager_q(x1, mu, t.D_star, t.Dp_star)
+    q = onsager_q(m, t)
     status = 0
     zeta = h.zeta
     if zeta > 0.0:
         k_perp = transverse_critical_wavenumber(zeta, r.eta_star)
-        ent = longitudinal_matrix_entries(x1, mu, zeta, h.dzeta, t.D_star, t.Dprime_star, t.Dp_star, r.Dpp_star,
-                                          r.L_star, r.lambda_star, r.eta_star, d)
+        ent = longitudinal_matrix_entries(HydroCoefficients(m.x1, m.mass_ratio, zeta, h.dzeta, t.D_star, t.Dprime_star,
+                                                            t.Dp_star, r.Dpp_star, r.L_star, r.lambda_star,
+                                                            r.eta_star), d)
         k_par, ok = longitudinal_critical_wavenumber(ent, k_perp)
         if not ok:
             status |= st.STABILITY_UNBOUNDED
@@ -165,11 +165,11 @@ def analyses_stage(m, h, t, r, d):
         k_perp = math.nan
         k_par = math.nan
     return Analyses(
-        onsager_p(x1, mu, h.gamma1, h.gamma2, zeta, t.nu_star, t.D_star, t.Dp_star, d),
+        onsager_p(m, h, t, d),
         q,
-        onsager_r(mu, h.gamma1, h.gamma2, q),
-        onsager_dufour_violation_reduced(mu, x1, t.D_star, t.Dprime_star, t.Dpp_k, d),
-        pressure_violation_reduced(mu, x1, q, t.L_k, t.Dpp_k, d),
+        onsager_r(m.mass_ratio, h.gamma1, h.gamma2, q),
+        onsager_dufour_violation_reduced(m, t, d),
+        pressure_violation_reduced(m, t, q, d),
         k_perp,
         k_par,
     ), status

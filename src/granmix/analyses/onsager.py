@@ -8,15 +8,19 @@ of Eqs. (4.13)–(4.15), which fail for inelastic collisions.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from .._jit import jitable
+from ..inputs import reference_frequency, sigma12, thermal_speed
 
 __all__ = [
     "onsager_p",
     "onsager_q",
     "onsager_r",
     "onsager_r_printed",
+    "Coefficients",
     "pressure_coefficient_cp",
     "pressure_coefficient_cp_prime",
     "onsager_dufour_violation",
@@ -27,7 +31,7 @@ __all__ = [
 
 
 @jitable
-def onsager_p(x1, mass_ratio, gamma1, gamma2, zeta, nu, d_star, dp_star, d):
+def onsager_p(m, h, t, d):
     r"""Violation :math:`P` of :math:`L_{1q} = L_{q1}` (GMD06 Eq. (4.13)).
 
     .. math::
@@ -40,8 +44,12 @@ def onsager_p(x1, mass_ratio, gamma1, gamma2, zeta, nu, d_star, dp_star, d):
 
     Parameters
     ----------
-    x1, mass_ratio, gamma1, gamma2, zeta, nu, d_star, dp_star : array_like
-        Dimensionless state quantities and reduced coefficients.
+    m : Mixture
+        The mixture; uses ``mass_ratio, x1``.
+    h : HCSState
+        The HCS; uses ``gamma1, gamma2, zeta``.
+    t : Transport
+        Reduced coefficients; uses ``nu_star, D_star, Dp_star``.
     d : int or float
         Spatial dimension.
 
@@ -50,43 +58,60 @@ def onsager_p(x1, mass_ratio, gamma1, gamma2, zeta, nu, d_star, dp_star, d):
     ndarray
         Dimensionless; zero for elastic collisions.
 
+    References
+    ----------
+    GMD06 Eq. (4.13).
+
     Examples
     --------
-    >>> onsager_p(0.2, 4.0, 1.0, 1.0, 0.0, 1.5, 0.66, -0.2, 3)
+    >>> from granmix.theory.parameters import mixture
+    >>> from granmix.theory.records import HCSState, Transport
+    >>> h = HCSState(1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    >>> onsager_p(mixture(4.0, 1.0, 0.2, 1.0, 1.0, 1.0, 3), h, Transport(1.5, 0.66, -0.2, 0, 0, 0, 0, 0), 3)
     0.0
     """
+    x1 = m.x1
     delta = x1 / (1.0 - x1)
-    mu = mass_ratio
-    return (gamma1 - 1.0 + mu * (1.0 - gamma2)) * d_star / mu + (1.0 + delta) * (1.0 + mu * delta) / (
+    mu = m.mass_ratio
+    return (h.gamma1 - 1.0 + mu * (1.0 - h.gamma2)) * t.D_star / mu + (1.0 + delta) * (1.0 + mu * delta) / (
         (d + 2.0) * mu * delta
-    ) * zeta / nu * dp_star
+    ) * h.zeta / t.nu_star * t.Dp_star
 
 
 @jitable
-def onsager_q(x1, mass_ratio, d_star, dp_star):
+def onsager_q(m, t):
     r"""Violation :math:`Q` of :math:`C_p = 0` (GMD06 Eq. (4.14)).
 
     .. math::
 
-        Q = D_p^* - x_1\frac{1-\mu}{1+\mu\delta}D^*
+        Q = D_p^* - x_1\frac{1-\mu}{1+\mu\delta}D^*, \qquad \delta = x_1/x_2
 
     Parameters
     ----------
-    x1, mass_ratio, d_star, dp_star : array_like
-        Dimensionless.
+    m : Mixture
+        The mixture; uses ``mass_ratio, x1``.
+    t : Transport
+        Reduced coefficients; uses ``D_star, Dp_star``.
 
     Returns
     -------
     ndarray
         Dimensionless; zero for elastic collisions.
 
+    References
+    ----------
+    GMD06 Eq. (4.14).
+
     Examples
     --------
-    >>> onsager_q(0.5, 1.0, 0.75, 0.0)
+    >>> from granmix.theory.parameters import mixture
+    >>> from granmix.theory.records import Transport
+    >>> onsager_q(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), Transport(1.0, 0.75, 0.0, 0, 0, 0, 0, 0))
     0.0
     """
+    x1 = m.x1
     delta = x1 / (1.0 - x1)
-    return dp_star - x1 * (1.0 - mass_ratio) / (1.0 + mass_ratio * delta) * d_star
+    return t.Dp_star - x1 * (1.0 - m.mass_ratio) / (1.0 + m.mass_ratio * delta) * t.D_star
 
 
 @jitable
@@ -148,7 +173,7 @@ def onsager_r_printed(mass_ratio, gamma1, gamma2, q):
 
 
 @jitable
-def onsager_dufour_violation_reduced(mass_ratio, x1, D_star, Dprime_star, Dpp_k, d):
+def onsager_dufour_violation_reduced(m, t, d):
     r"""Violation :math:`P_{\rm full}` of :math:`L_{1q} = L_{q1}` with the full :math:`D''`, in reduced form.
 
     GMD06 (4.10) measured as in :func:`onsager_dufour_violation`,
@@ -165,12 +190,11 @@ def onsager_dufour_violation_reduced(mass_ratio, x1, D_star, Dprime_star, Dpp_k,
 
     Parameters
     ----------
-    mass_ratio, x1 : array_like
-        :math:`m_1/m_2` and the mole fraction, dimensionless.
-    D_star, Dprime_star : array_like
-        :math:`D^*`, :math:`D'^*` (GMD06 (2.8)), dimensionless.
-    Dpp_k : array_like
-        Bracket of (2.12), :math:`D'' = nD''_k/((m_1+m_2)\nu_0)`, dimensionless.
+    m : Mixture
+        The mixture; uses ``mass_ratio, x1, x2``.
+    t : Transport
+        Reduced coefficients; uses ``D_star, Dprime_star`` (GMD06 (2.8)) and ``Dpp_k``
+        (bracket of (2.12), :math:`D'' = nD''_k/((m_1+m_2)\nu_0)`).
     d : int or float
         Spatial dimension.
 
@@ -179,19 +203,27 @@ def onsager_dufour_violation_reduced(mass_ratio, x1, D_star, Dprime_star, Dpp_k,
     ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eqs. (4.10), (4.13).
+
     Examples
     --------
-    >>> onsager_dufour_violation_reduced(1.0, 0.5, 0.75, 0.0, 0.0, 3)
+    >>> from granmix.theory.parameters import mixture
+    >>> from granmix.theory.records import Transport
+    >>> onsager_dufour_violation_reduced(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3),
+    ...                                  Transport(1.0, 0.75, 0.0, 0.0, 0.0, 0, 0, 0), 3)
     0.0
     """
-    mu = mass_ratio
-    x2 = 1.0 - x1
-    return 2.0 / (d + 2.0) * (Dpp_k / (1.0 + mu) - 0.5 * (d + 2.0) * (1.0 - mu) / mu * D_star
-                              - (x1 * mu + x2) / (x1 * x2 * mu) * Dprime_star)
+    mu = m.mass_ratio
+    x1 = m.x1
+    x2 = m.x2
+    return 2.0 / (d + 2.0) * (t.Dpp_k / (1.0 + mu) - 0.5 * (d + 2.0) * (1.0 - mu) / mu * t.D_star
+                              - (x1 * mu + x2) / (x1 * x2 * mu) * t.Dprime_star)
 
 
 @jitable
-def pressure_violation_reduced(mass_ratio, x1, q, L_k, Dpp_k, d):
+def pressure_violation_reduced(m, t, q, d):
     r"""Violation :math:`R_{\rm full}` of :math:`C_p' = 0` with the full heat flux, in reduced form.
 
     :math:`R_{\rm full} = \frac{2}{d+2}\frac{(m_1+m_2)\nu_0}{T}C_p'` with :math:`C_p'` of GMD06
@@ -206,12 +238,12 @@ def pressure_violation_reduced(mass_ratio, x1, q, L_k, Dpp_k, d):
 
     Parameters
     ----------
-    mass_ratio, x1 : array_like
-        :math:`m_1/m_2` and the mole fraction, dimensionless.
+    m : Mixture
+        The mixture; uses ``mass_ratio, x1, x2``.
+    t : Transport
+        Reduced coefficients; uses ``L_k, Dpp_k`` (brackets of (2.13), (2.12)).
     q : array_like
         :math:`Q` (:func:`onsager_q`), dimensionless.
-    L_k, Dpp_k : array_like
-        Brackets of (2.13), (2.12), dimensionless.
     d : int or float
         Spatial dimension.
 
@@ -220,19 +252,47 @@ def pressure_violation_reduced(mass_ratio, x1, q, L_k, Dpp_k, d):
     ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eqs. (4.9), (4.12).
+
     Examples
     --------
-    >>> pressure_violation_reduced(1.0, 0.5, 0.0, 0.5, 0.0, 3)
+    >>> from granmix.theory.parameters import mixture
+    >>> from granmix.theory.records import Transport
+    >>> pressure_violation_reduced(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3),
+    ...                            Transport(1.0, 0.75, 0.0, 0.0, 0.0, 0.5, 0, 0), 0.0, 3)
     0.2
     """
-    mu = mass_ratio
-    x2 = 1.0 - x1
-    return 2.0 / (d + 2.0) * (L_k - 0.5 * (d + 2.0) * (1.0 - mu * mu) / mu * q
-                              - x1 * x2 * (1.0 - mu) / (x1 * mu + x2) * Dpp_k)
+    mu = m.mass_ratio
+    x1 = m.x1
+    x2 = m.x2
+    return 2.0 / (d + 2.0) * (t.L_k - 0.5 * (d + 2.0) * (1.0 - mu * mu) / mu * q
+                              - x1 * x2 * (1.0 - mu) / (x1 * mu + x2) * t.Dpp_k)
+
+
+class Coefficients(NamedTuple):
+    r"""The dimensional coefficients that enter the Onsager relations (GMD06 (2.1)–(2.2)), in the
+    units of :math:`m_2, \sigma_2, n, T`: ``D, Dp, Dprime, Dpp, L``."""
+
+    D: float
+    Dp: float
+    Dprime: float
+    Dpp: float
+    L: float
 
 
 @jitable
-def pressure_coefficient_cp(dp, diff, rho, p, m1, m2, x1, n):
+def _densities(m, u):
+    # rho1, rho2, rho, p, m1 in the units of m2, n, T
+    m1 = m.mass_ratio * u.m2
+    rho1 = u.n * m.x1 * m1
+    rho2 = u.n * m.x2 * u.m2
+    return rho1, rho2, rho1 + rho2, u.n * u.T, m1
+
+
+@jitable
+def pressure_coefficient_cp(c, m, u):
     r"""Onsager coefficient :math:`C_p` of :math:`\nabla p` in :math:`\mathbf{j}_1` (GMD06 (4.8)).
 
     .. math::
@@ -241,28 +301,36 @@ def pressure_coefficient_cp(dp, diff, rho, p, m1, m2, x1, n):
 
     Parameters
     ----------
-    dp, diff : array_like
-        Dimensional :math:`D_p`, :math:`D`.
-    rho, p, m1, m2, x1, n : array_like
-        Mass density, pressure, masses, mole fraction, number density.
+    c : Coefficients
+        Dimensional coefficients; uses ``D, Dp``.
+    m : Mixture
+        The mixture; uses ``mass_ratio, x1, x2``.
+    u : Units
+        Units (:class:`granmix.inputs.Units`); uses ``m2, n, T``.
 
     Returns
     -------
     ndarray
         :math:`C_p` (zero for elastic collisions; :math:`\nu_0C_p = Q`).
 
+    References
+    ----------
+    GMD06 Eq. (4.8).
+
     Examples
     --------
-    >>> pressure_coefficient_cp(0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.5, 1.0)
+    >>> from granmix.inputs import Units
+    >>> from granmix.theory.parameters import mixture
+    >>> pressure_coefficient_cp(Coefficients(1.0, 0.0, 0.0, 0.0, 0.0), mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3),
+    ...                         Units(1.0, 1.0, 1.0, 1.0))
     0.0
     """
-    rho1 = n * x1 * m1
-    rho2 = n * (1.0 - x1) * m2
-    return rho / p * dp - rho1 * rho2 / (p * rho * rho) * (m2 - m1) * diff
+    rho1, rho2, rho, p, m1 = _densities(m, u)
+    return rho / p * c.Dp - rho1 * rho2 / (p * rho * rho) * (u.m2 - m1) * c.D
 
 
 @jitable
-def pressure_coefficient_cp_prime(L, dpp, cp, T, p, rho, m1, m2, x1, n, d):
+def pressure_coefficient_cp_prime(c, cp, m, u, d):
     r"""Onsager coefficient :math:`C_p'` of :math:`\nabla p` in :math:`\mathbf{J}_q` (GMD06 (4.9)).
 
     .. math::
@@ -276,10 +344,14 @@ def pressure_coefficient_cp_prime(L, dpp, cp, T, p, rho, m1, m2, x1, n, d):
 
     Parameters
     ----------
-    L, dpp, cp : array_like
-        Dimensional :math:`L`, :math:`D''` and :math:`C_p` (:func:`pressure_coefficient_cp`).
-    T, p, rho, m1, m2, x1, n : array_like
-        Temperature, pressure, mass density, masses, mole fraction, number density.
+    c : Coefficients
+        Dimensional coefficients; uses ``L, Dpp``.
+    cp : array_like
+        :math:`C_p` (:func:`pressure_coefficient_cp`).
+    m : Mixture
+        The mixture; uses ``mass_ratio, x1, x2``.
+    u : Units
+        Units; uses ``m2, n, T``.
     d : int or float
         Spatial dimension.
 
@@ -288,18 +360,28 @@ def pressure_coefficient_cp_prime(L, dpp, cp, T, p, rho, m1, m2, x1, n, d):
     ndarray
         :math:`C_p'`.
 
+    References
+    ----------
+    GMD06 Eq. (4.9) (erratum E6).
+
     Examples
     --------
-    >>> pressure_coefficient_cp_prime(0.5, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.5, 1.0, 3)
+    >>> from granmix.inputs import Units
+    >>> from granmix.theory.parameters import mixture
+    >>> pressure_coefficient_cp_prime(Coefficients(1.0, 0.0, 0.0, 0.0, 0.5), 0.0,
+    ...                               mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), Units(1.0, 1.0, 1.0, 1.0), 3)
     0.5
     """
-    n1 = n * x1
-    n2 = n * (1.0 - x1)
-    return L - 0.5 * (d + 2.0) * T * (m2 - m1) / (m1 * m2) * cp - n1 * n2 / (n * p * rho) * T * T * (m2 - m1) * dpp
+    rho1, rho2, rho, p, m1 = _densities(m, u)
+    T = u.T
+    n1 = u.n * m.x1
+    n2 = u.n * m.x2
+    return (c.L - 0.5 * (d + 2.0) * T * (u.m2 - m1) / (m1 * u.m2) * cp
+            - n1 * n2 / (u.n * p * rho) * T * T * (u.m2 - m1) * c.Dpp)
 
 
 @jitable
-def onsager_dufour_violation(dpp, diff, dprime, rho, n, T, m1, m2, x1, nu0, d):
+def onsager_dufour_violation(c, m, u, d):
     r"""Violation of :math:`L_{1q} = L_{q1}` for arbitrary :math:`D''` (GMD06 (4.10)).
 
     .. math::
@@ -309,13 +391,16 @@ def onsager_dufour_violation(dpp, diff, dprime, rho, n, T, m1, m2, x1, nu0, d):
 
     With the first-Sonine :math:`D''` (:math:`d_i'' = 0`) this is :math:`P` of Eq. (4.13);
     with the second-Sonine :math:`D''` it measures the violation of the full condition.
+    :func:`onsager_dufour_violation_reduced` is the same measure from reduced coefficients.
 
     Parameters
     ----------
-    dpp, diff, dprime : array_like
-        Dimensional :math:`D''`, :math:`D`, :math:`D'`.
-    rho, n, T, m1, m2, x1, nu0 : array_like
-        State quantities and the reference frequency :math:`\nu_0`.
+    c : Coefficients
+        Dimensional coefficients; uses ``D, Dprime, Dpp``.
+    m : Mixture
+        The mixture; uses ``mass_ratio, size_ratio, x1, x2``.
+    u : Units
+        Units; uses ``m2, sigma2, n, T`` (for :math:`\nu_0`).
     d : int or float
         Spatial dimension.
 
@@ -324,25 +409,34 @@ def onsager_dufour_violation(dpp, diff, dprime, rho, n, T, m1, m2, x1, nu0, d):
     ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eq. (4.10).
+
     Examples
     --------
-    >>> onsager_dufour_violation(0.0, 1.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.5, 1.0, 3)
+    >>> from granmix.inputs import Units
+    >>> from granmix.theory.parameters import mixture
+    >>> float(onsager_dufour_violation(Coefficients(1.0, 0.0, 0.0, 0.0, 0.0),
+    ...                                mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), Units(1.0, 1.0, 1.0, 1.0), 3))
     0.0
     """
-    rho1 = n * x1 * m1
-    rho2 = n * (1.0 - x1) * m2
-    ons = 0.5 * (d + 2.0) * n / (T * rho) * (m2 - m1) * diff + n * rho * rho / (T * rho1 * rho2) * dprime
-    return 2.0 / (d + 2.0) * m2 * nu0 / n * (dpp - ons)
+    rho1, rho2, rho, p, m1 = _densities(m, u)
+    n = u.n
+    T = u.T
+    nu0 = reference_frequency(n, sigma12(m.size_ratio, u.sigma2), thermal_speed(m.mass_ratio, u.m2, T), d)
+    ons = 0.5 * (d + 2.0) * n / (T * rho) * (u.m2 - m1) * c.D + n * rho * rho / (T * rho1 * rho2) * c.Dprime
+    return 2.0 / (d + 2.0) * u.m2 * nu0 / n * (c.Dpp - ons)
 
 
-def phenomenological_coefficients(result):
+def phenomenological_coefficients(result, swapped):
     r"""Onsager phenomenological coefficients of GMD06 Eqs. (4.6)–(4.9), each from its own formula.
 
     The coefficients of species 1 (:math:`L_{11}, L_{1q}, C_p`) come from the flux
     :math:`\mathbf{j}_1` of the mixture as given; those "seen from species 2"
-    (:math:`L_{21}, L_{22}, L_{q2}`) are computed from the same theory evaluated with the two
+    (:math:`L_{21}, L_{22}, L_{q2}`) from ``swapped``, the same theory evaluated with the two
     labels exchanged (so :math:`L_{12} = L_{21}` tests the symmetry of the computed :math:`D`
-    rather than assuming it):
+    rather than assuming it; :func:`granmix.api.onsager_coefficients` evaluates it for you):
 
     .. math::
 
@@ -363,48 +457,55 @@ def phenomenological_coefficients(result):
     ----------
     result : xarray.Dataset
         Output of :func:`granmix.evaluate`.
+    swapped : xarray.Dataset
+        Output of :func:`granmix.evaluate` for the relabelled state
+        (:func:`granmix.inputs.relabelled`), same approximation.
 
     Returns
     -------
     xarray.Dataset
         ``L11, L12, L21, L22, L1q, Lq1, Lq2, Lqq, C_p, C_p_prime``.
 
+    References
+    ----------
+    GMD06 Eqs. (4.6)–(4.9).
+
     Examples
     --------
     >>> import granmix
-    >>> c = phenomenological_coefficients(granmix.evaluate(4, 1, 0.2, alpha=0.8))
+    >>> from granmix.inputs import relabelled
+    >>> r = granmix.evaluate(4, 1, 0.2, alpha=0.8)
+    >>> s = granmix.evaluate(**relabelled({k: float(r["input_" + k]) for k in granmix.INPUT_NAMES}))
+    >>> c = phenomenological_coefficients(r, s)
     >>> bool(abs(float(c["L12"] - c["L21"])) < 1e-12 * abs(float(c["L11"])))
     True
     """
     import xarray as xr
 
-    from ..api import evaluate
-    from ..inputs import INPUT_NAMES, relabelled
+    from ..inputs import INPUT_NAMES, Units
     from ..models import Approximation
+    from ..theory.parameters import mixture
 
-    model = Approximation.from_attrs(result.attrs)
-    d = model.dimension
+    d = Approximation.from_attrs(result.attrs).dimension
     inp = {k: np.asarray(result["input_" + k]) for k in INPUT_NAMES}
-    swapped = evaluate(**relabelled(inp), model=model)
-    m2, n, T, x1 = inp["m2"], inp["n"], inp["T"], inp["x1"]
-    m1 = inp["mass_ratio"] * m2
-    rho1, rho2 = n * x1 * m1, n * (1 - x1) * m2
-    rho = rho1 + rho2
-    p = n * T
-    g = {k: np.asarray(result[k]) for k in ("D", "Dp", "Dprime", "Dpp", "L", "lambda")}
-    gs = {k: np.asarray(swapped[k]) for k in ("D", "Dp", "Dprime", "Dpp", "L", "lambda")}
+    m = mixture(inp["mass_ratio"], inp["size_ratio"], inp["x1"], inp["alpha11"], inp["alpha22"], inp["alpha12"], d)
+    u = Units(inp["m2"], inp["sigma2"], inp["n"], inp["T"])
+    rho1, rho2, rho, p, m1 = _densities(m, u)
+    m2, n, T = u.m2, u.n, u.T
+    c = Coefficients(*(np.asarray(result[k]) for k in ("D", "Dp", "Dprime", "Dpp", "L")))
+    cs = Coefficients(*(np.asarray(swapped[k]) for k in ("D", "Dp", "Dprime", "Dpp", "L")))
     f = 0.5 * (d + 2.0)
-    L11 = m1 * m2 * rho1 * rho2 / rho**2 * g["D"]
-    L22 = m1 * m2 * rho1 * rho2 / rho**2 * gs["D"]  # species 2's "L11"
+    L11 = m1 * m2 * rho1 * rho2 / rho**2 * c.D
+    L22 = m1 * m2 * rho1 * rho2 / rho**2 * cs.D  # species 2's "L11"
     L21 = -L22
     L12 = -L11
-    L1q = rho * T * g["Dprime"]
-    Lq1 = T**2 * rho1 * rho2 / (n * rho) * g["Dpp"] - f * T * rho1 * rho2 / rho**2 * (m2 - m1) * g["D"]
+    L1q = rho * T * c.Dprime
+    Lq1 = T**2 * rho1 * rho2 / (n * rho) * c.Dpp - f * T * rho1 * rho2 / rho**2 * (m2 - m1) * c.D
     # species-2 view: m1 <-> m2 and D'' of the swapped mixture
-    Lq2 = T**2 * rho1 * rho2 / (n * rho) * gs["Dpp"] - f * T * rho1 * rho2 / rho**2 * (m1 - m2) * gs["D"]
-    Lqq = g["lambda"] - f * rho * (m2 - m1) / (m1 * m2) * g["Dprime"]
-    cp = pressure_coefficient_cp(g["Dp"], g["D"], rho, p, m1, m2, x1, n)
-    cpp = pressure_coefficient_cp_prime(g["L"], g["Dpp"], cp, T, p, rho, m1, m2, x1, n, d)
+    Lq2 = T**2 * rho1 * rho2 / (n * rho) * cs.Dpp - f * T * rho1 * rho2 / rho**2 * (m1 - m2) * cs.D
+    Lqq = np.asarray(result["lambda"]) - f * rho * (m2 - m1) / (m1 * m2) * c.Dprime
+    cp = pressure_coefficient_cp(c, m, u)
+    cpp = pressure_coefficient_cp_prime(c, cp, m, u, d)
     dims = result["D"].dims
     return xr.Dataset({k: (dims, v) for k, v in dict(L11=L11, L12=L12, L21=L21, L22=L22, L1q=L1q, Lq1=Lq1,
                                                       Lq2=Lq2, Lqq=Lqq, C_p=cp, C_p_prime=cpp).items()},

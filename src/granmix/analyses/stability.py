@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import math
 from itertools import permutations
+from typing import NamedTuple
 
 import numpy as np
 
@@ -34,6 +35,9 @@ from .._jit import jitable
 from ..inputs import mean_free_path, sigma12
 
 __all__ = [
+    "HydroCoefficients",
+    "LongitudinalEntries",
+    "hydro_coefficients",
     "hydrodynamic_matrices",
     "longitudinal_matrix_entries",
     "characteristic_coefficients",
@@ -47,13 +51,53 @@ __all__ = [
 ]
 
 
+class HydroCoefficients(NamedTuple):
+    r"""The reduced state and coefficients of the linearized hydrodynamics (GMD06 Sec. V).
+
+    ``x1, mass_ratio``; ``zeta, dzeta`` (:math:`\zeta^*`, :math:`\partial\zeta^*/\partial
+    x_1`); ``D_star, Dprime_star, Dp_star`` (GMD06 (2.8)); ``Dpp_star, L_star, lambda_star,
+    eta_star`` (GMD06 (5.11)–(5.12)); all dimensionless.
+    """
+
+    x1: float
+    mass_ratio: float
+    zeta: float
+    dzeta: float
+    D_star: float
+    Dprime_star: float
+    Dp_star: float
+    Dpp_star: float
+    L_star: float
+    lambda_star: float
+    eta_star: float
+
+
+class LongitudinalEntries(NamedTuple):
+    """Non-trivial entries of the longitudinal matrices (:func:`longitudinal_matrix_entries`)."""
+
+    q: float
+    zeta: float
+    g_theta: float
+    g_pi: float
+    g_w: float
+    a: float
+    b: float
+    c: float
+    e1: float
+    e2: float
+    e3: float
+    f1: float
+    f2: float
+    f3: float
+    h: float
+
+
 @jitable
-def longitudinal_matrix_entries(x1, mass_ratio, zeta, dzeta, d_star, dprime_star, dp_star, dpp_star, l_star,
-                                lambda_star, eta_star, d):
+def longitudinal_matrix_entries(c, d):
     r"""Non-trivial entries of :math:`M^{(0)}, \tilde M^{(1)}, M^{(2)}` (GMD06 (5.8)–(5.10)).
 
-    Returns the tuple ``(q, zeta, g_theta, g_pi, g_w, a, b, c, e1, e2, e3, f1, f2, f3, h)``
-    defining (rows/columns :math:`\rho, \theta, \Pi, w_\parallel`)
+    Returns the :class:`LongitudinalEntries` ``(q, zeta, g_theta, g_pi, g_w, a, b, c, e1, e2,
+    e3, f1, f2, f3, h)`` defining (rows/columns :math:`\rho, \theta, \Pi, w_\parallel`)
 
     .. math::
 
@@ -75,51 +119,51 @@ def longitudinal_matrix_entries(x1, mass_ratio, zeta, dzeta, d_star, dprime_star
 
     Parameters
     ----------
-    x1, mass_ratio : array_like
-        Mole fraction and :math:`m_1/m_2`, dimensionless.
-    zeta, dzeta : array_like
-        :math:`\zeta^*` and :math:`\partial\zeta^*/\partial x_1`, dimensionless.
-    d_star, dprime_star, dp_star : array_like
-        :math:`D^*, D'^*, D_p^*` (GMD06 (2.8)), dimensionless.
-    dpp_star, l_star, lambda_star, eta_star : array_like
-        :math:`D''^*, L^*, \lambda^*, \eta^*` (GMD06 (5.11)–(5.12)), dimensionless.
+    c : HydroCoefficients
+        The reduced state and coefficients (:func:`hydro_coefficients` for an evaluation).
     d : int or float
         Spatial dimension.
 
     Returns
     -------
-    tuple of ndarray
+    LongitudinalEntries
         Dimensionless entries.
+
+    References
+    ----------
+    GMD06 Eqs. (5.8)–(5.12).
 
     Examples
     --------
-    >>> e = longitudinal_matrix_entries(0.5, 1.0, 0.2, 0.0, 0.75, 0.0, 0.0, 0.0, 0.5, 0.6, 0.3, 3)
-    >>> round(float(e[-1]), 12)   # h = (4/3) eta*
+    >>> e = longitudinal_matrix_entries(HydroCoefficients(0.5, 1.0, 0.2, 0.0, 0.75, 0.0, 0.0, 0.0, 0.5, 0.6, 0.3), 3)
+    >>> round(float(e.h), 12)   # h = (4/3) eta*
     0.4
     """
+    x1 = c.x1
     x2 = 1.0 - x1
-    mu = mass_ratio
+    mu = c.mass_ratio
     m = (mu * x1 + x2) / (1.0 + mu)
     r = (1.0 - mu) / (2.0 * (1.0 + mu))
-    q = x1 * dzeta
-    g_theta = 2.0 / d + 0.0 * x1
-    g_pi = (d + 2.0) / d + 0.0 * x1
-    g_w = 0.5 * (mu / (1.0 + mu)) / (x1 * mu + x2)
-    a = 0.5 * m * d_star
-    b = 0.5 * m * dprime_star / x1
-    c = 0.5 * m * dp_star / x1
-    e1 = x1 * (2.0 / d * dpp_star - r * d_star)
-    e2 = 2.0 / d * lambda_star - r * dprime_star
-    e3 = 2.0 / d * l_star - r * dp_star
-    f1 = 2.0 / d * x1 * dpp_star
-    f2 = 2.0 / d * lambda_star
-    f3 = 2.0 / d * l_star
-    h = 2.0 * (d - 1.0) / d * eta_star
-    return q, zeta, g_theta, g_pi, g_w, a, b, c, e1, e2, e3, f1, f2, f3, h
+    return LongitudinalEntries(
+        x1 * c.dzeta,
+        c.zeta,
+        2.0 / d + 0.0 * x1,
+        (d + 2.0) / d + 0.0 * x1,
+        0.5 * (mu / (1.0 + mu)) / (x1 * mu + x2),
+        0.5 * m * c.D_star,
+        0.5 * m * c.Dprime_star / x1,
+        0.5 * m * c.Dp_star / x1,
+        x1 * (2.0 / d * c.Dpp_star - r * c.D_star),
+        2.0 / d * c.lambda_star - r * c.Dprime_star,
+        2.0 / d * c.L_star - r * c.Dp_star,
+        2.0 / d * x1 * c.Dpp_star,
+        2.0 / d * c.lambda_star,
+        2.0 / d * c.L_star,
+        2.0 * (d - 1.0) / d * c.eta_star,
+    )
 
 
-def hydrodynamic_matrices(x1, mass_ratio, zeta, dzeta, d_star, dprime_star, dp_star, dpp_star, l_star,
-                          lambda_star, eta_star, d=3):
+def hydrodynamic_matrices(c, d=3):
     r"""The matrices :math:`M^{(0)}, M^{(1)}, M^{(2)}` of GMD06 Eqs. (5.8)–(5.10).
 
     Longitudinal hydrodynamics :math:`\partial_\tau\delta z = (M^{(0)} + ikM^{(1)} +
@@ -127,8 +171,8 @@ def hydrodynamic_matrices(x1, mass_ratio, zeta, dzeta, d_star, dprime_star, dp_s
 
     Parameters
     ----------
-    x1, mass_ratio, zeta, dzeta, d_star, dprime_star, dp_star, dpp_star, l_star, lambda_star, eta_star
-        See :func:`longitudinal_matrix_entries`; arrays broadcast.
+    c : HydroCoefficients
+        See :func:`longitudinal_matrix_entries`; fields may be arrays (they broadcast).
     d : int, optional
         Spatial dimension (default 3).
 
@@ -137,15 +181,18 @@ def hydrodynamic_matrices(x1, mass_ratio, zeta, dzeta, d_star, dprime_star, dp_s
     M0, M1, M2 : ndarray, shape ``(..., 4, 4)``
         Real matrices (``M1`` multiplies :math:`ik`).
 
+    References
+    ----------
+    GMD06 Eqs. (5.7)–(5.10).
+
     Examples
     --------
-    >>> M0, M1, M2 = hydrodynamic_matrices(0.2, 4.0, 0.1, 0.0, 1.0, 0.01, -0.3, -1.0, 0.3, 0.5, 0.2)
+    >>> M0, M1, M2 = hydrodynamic_matrices(HydroCoefficients(0.2, 4.0, 0.1, 0.0, 1.0, 0.01, -0.3, -1.0, 0.3, 0.5, 0.2))
     >>> [round(float(v), 12) for v in (M1[3, 2], M1[1, 3], M1[2, 3])]  # -mu12/(2(x1 mu + x2)), -2/3, -5/3
     [-0.25, -0.666666666667, -1.666666666667]
     """
-    (q, z, gt, gp, gw, a, b, c, e1, e2, e3, f1, f2, f3, h) = np.broadcast_arrays(*[
-        np.asarray(v, dtype=float) for v in longitudinal_matrix_entries(
-            x1, mass_ratio, zeta, dzeta, d_star, dprime_star, dp_star, dpp_star, l_star, lambda_star, eta_star, d)
+    (q, z, gt, gp, gw, a, b, c_, e1, e2, e3, f1, f2, f3, h) = np.broadcast_arrays(*[
+        np.asarray(v, dtype=float) for v in longitudinal_matrix_entries(c, d)
     ])
     shape = q.shape + (4, 4)
     M0 = np.zeros(shape)
@@ -159,7 +206,7 @@ def hydrodynamic_matrices(x1, mass_ratio, zeta, dzeta, d_star, dprime_star, dp_s
     M1[..., 1, 3] = -gt
     M1[..., 2, 3] = -gp
     M1[..., 3, 2] = -gw
-    M2[..., 0, 0], M2[..., 0, 1], M2[..., 0, 2] = -a, -b, -c
+    M2[..., 0, 0], M2[..., 0, 1], M2[..., 0, 2] = -a, -b, -c_
     M2[..., 1, 0], M2[..., 1, 1], M2[..., 1, 2] = -e1, -e2, -e3
     M2[..., 2, 0], M2[..., 2, 1], M2[..., 2, 2] = -f1, -f2, -f3
     M2[..., 3, 3] = -h
@@ -167,7 +214,7 @@ def hydrodynamic_matrices(x1, mass_ratio, zeta, dzeta, d_star, dprime_star, dp_s
 
 
 @jitable
-def characteristic_coefficients(k, q, zeta, g_theta, g_pi, g_w, a, b, c, e1, e2, e3, f1, f2, f3, h):
+def characteristic_coefficients(k, e):
     r"""Real coefficients :math:`(a_3, a_2, a_1, a_0)` of :math:`\det(sI - \tilde M(k))`.
 
     :math:`a_3 = -\mathrm{tr}\tilde M`, :math:`a_2` = sum of the principal :math:`2\times2`
@@ -178,7 +225,7 @@ def characteristic_coefficients(k, q, zeta, g_theta, g_pi, g_w, a, b, c, e1, e2,
     ----------
     k : array_like
         Reduced wave number :math:`k\ell_H`, dimensionless.
-    q, zeta, g_theta, g_pi, g_w, a, b, c, e1, e2, e3, f1, f2, f3, h : array_like
+    e : LongitudinalEntries
         Output of :func:`longitudinal_matrix_entries`.
 
     Returns
@@ -191,25 +238,28 @@ def characteristic_coefficients(k, q, zeta, g_theta, g_pi, g_w, a, b, c, e1, e2,
     At :math:`k = 0` the modes are :math:`(0, 0, -\zeta^*/2, \zeta^*/2)` (GMD06 (5.14)):
     :math:`s^4 - (\zeta^{*2}/4)s^2`.
 
-    >>> [round(float(v), 12) + 0.0 for v in characteristic_coefficients(0.0, 0.3, 0.2, 2/3, 5/3, 0.2,
-    ...     0.1, 0.0, 0.0, 0.0, 0.1, 0.1, 0.0, 0.1, 0.1, 0.1)]
+    >>> e = LongitudinalEntries(0.3, 0.2, 2/3, 5/3, 0.2, 0.1, 0.0, 0.0, 0.0, 0.1, 0.1, 0.0, 0.1, 0.1, 0.1)
+    >>> [round(float(v), 12) + 0.0 for v in characteristic_coefficients(0.0, e)]
     [0.0, -0.01, 0.0, 0.0]
     """
+    q = e.q
+    zeta = e.zeta
+    a, b, c = e.a, e.b, e.c
     K = k * k
     # entries A[i][j], i, j = 1..4
     A11 = -K * a
     A12 = -K * b
     A13 = -K * c
-    A21 = -q - K * e1
-    A22 = 0.5 * zeta - K * e2
-    A23 = -zeta - K * e3
-    A24 = g_theta * k
-    A31 = -q - K * f1
-    A32 = 0.5 * zeta - K * f2
-    A33 = -zeta - K * f3
-    A34 = g_pi * k
-    A43 = -g_w * k
-    A44 = 0.5 * zeta - K * h
+    A21 = -q - K * e.e1
+    A22 = 0.5 * zeta - K * e.e2
+    A23 = -zeta - K * e.e3
+    A24 = e.g_theta * k
+    A31 = -q - K * e.f1
+    A32 = 0.5 * zeta - K * e.f2
+    A33 = -zeta - K * e.f3
+    A34 = e.g_pi * k
+    A43 = -e.g_w * k
+    A44 = 0.5 * zeta - K * e.h
     # A14 = A41 = A42 = 0
     a3 = -(A11 + A22 + A33 + A44)
     a2 = ((A11 * A22 - A12 * A21) + (A11 * A33 - A13 * A31) + A11 * A44
@@ -304,13 +354,11 @@ def transverse_critical_wavenumber(zeta, eta_star):
     return np.sqrt(zeta / (2.0 * eta_star))
 
 
-_HYDRO_FIELDS = ("input_x1", "input_mass_ratio", "zeta_star", "dzeta_dx1", "D_star", "Dprime_star", "Dp_star",
-                 "Dpp_star", "L_star", "lambda_star", "eta_star")
-
-
-def _hydro_args(result):
-    """The arguments of :func:`hydrodynamic_matrices` taken from an :func:`granmix.evaluate` result."""
-    return [np.asarray(result[k]) for k in _HYDRO_FIELDS]
+def hydro_coefficients(result):
+    """The :class:`HydroCoefficients` of an :func:`granmix.evaluate` result (arrays)."""
+    return HydroCoefficients(*(np.asarray(result[k]) for k in (
+        "input_x1", "input_mass_ratio", "zeta_star", "dzeta_dx1", "D_star", "Dprime_star", "Dp_star", "Dpp_star",
+        "L_star", "lambda_star", "eta_star")))
 
 
 def _track(values, vectors):
@@ -367,7 +415,7 @@ def longitudinal_modes(result, k, d=None):
     """
     d = int(result.attrs.get("dimension", 3)) if d is None else d
     k = np.asarray(k, dtype=float)
-    M0, M1, M2 = hydrodynamic_matrices(*_hydro_args(result), d)
+    M0, M1, M2 = hydrodynamic_matrices(hydro_coefficients(result), d)
     kk = k.reshape((1,) * (M0.ndim - 2) + (-1, 1, 1))
     M = M0[..., None, :, :] + 1j * kk * M1[..., None, :, :] + kk**2 * M2[..., None, :, :]
     w, v = np.linalg.eig(M)

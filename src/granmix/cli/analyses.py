@@ -189,10 +189,11 @@ def onsager_command(
 ):
     """Onsager phenomenological coefficients (4.6)-(4.9) and the violations P, Q, R (GMD06 Sec. IV)."""
     from ..analyses import onsager
+    from ..api import onsager_coefficients
 
     r = state.evaluate()
     status_text = str(r["status_text"].values)
-    c = onsager.phenomenological_coefficients(r)
+    c = onsager_coefficients(r)
     values = {k: float(c[k]) for k in ("L11", "L12", "L21", "L22", "L1q", "Lq1", "Lq2", "Lqq", "C_p", "C_p_prime")}
     for k in ("P", "Q", "R"):
         values[k] = float(r[k])

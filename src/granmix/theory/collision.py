@@ -7,7 +7,9 @@ Appendix A (so that for ``d = 3`` and :math:`c_i = 0` they coincide with its Eqs
 distributions with fourth cumulants :math:`c_i` (to first order).  The derivation, the
 exact integrals they stand for, and their verification are in ``docs/theory.md``.
 
-For an ordered pair :math:`(i, j)` the functions use :math:`t = \theta_i/\theta_j`,
+Every function takes the ordered pair :math:`(i, j)` as one
+:class:`~granmix.theory.parameters.Pair` record (the pair :math:`(j, i)` is
+:func:`~granmix.theory.parameters.swapped`) and uses :math:`t = \theta_i/\theta_j`,
 :math:`u = 1 + t`, :math:`w = \mu_{ji}(1+\alpha_{ij})` and
 :math:`P_d = \pi^{(d-2)/2}/\Gamma(d/2)` (2 for spheres, 1 for disks).
 """
@@ -30,7 +32,7 @@ __all__ = [
 
 
 @jitable
-def mass_collision_frequency(x1, mu12, mu21, alpha12, theta1, theta2, c1, c2, d):
+def mass_collision_frequency(p, d):
     r"""Collision frequency :math:`\nu^*` of the mass flux (first Sonine approximation).
 
     .. math::
@@ -40,20 +42,14 @@ def mass_collision_frequency(x1, mu12, mu21, alpha12, theta1, theta2, c1, c2, d)
         - \frac{c_1 x_1\mu_{12}\theta_2^2 + c_2 x_2\mu_{21}\theta_1^2}{16(\theta_1+\theta_2)^2}\Big]
 
     For ``d = 3``, :math:`c_i = 0` this is GMD06 Eq. (A4), since
-    :math:`\mu_{21}(1+\mu\delta)/(1+\delta) = x_1\mu_{12} + x_2\mu_{21}`.
+    :math:`\mu_{21}(1+\mu\delta)/(1+\delta) = x_1\mu_{12} + x_2\mu_{21}`.  It is symmetric
+    under :math:`1 \leftrightarrow 2`.
 
     Parameters
     ----------
-    x1 : array_like
-        Mole fraction of species 1, dimensionless.
-    mu12, mu21 : array_like
-        :math:`m_i/(m_1+m_2)`, dimensionless.
-    alpha12 : array_like
-        Unlike restitution coefficient, dimensionless.
-    theta1, theta2 : array_like
-        :math:`\theta_i = m_i v_0^2/(2T_i)`, dimensionless.
-    c1, c2 : array_like
-        Fourth cumulants, dimensionless.
+    p : Pair
+        The pair :math:`(1, 2)`; uses ``x_i, x_j, mu_ij, mu_ji, alpha_ij, theta_i, theta_j,
+        c_i, c_j``, all dimensionless.
     d : int or float
         Spatial dimension.
 
@@ -62,19 +58,25 @@ def mass_collision_frequency(x1, mu12, mu21, alpha12, theta1, theta2, c1, c2, d)
     ndarray
         :math:`\nu^*`, dimensionless.
 
+    References
+    ----------
+    GMD06 Eq. (A4); ``docs/theory.md``, Sec. 4.
+
     Examples
     --------
     Elastic, equal species: :math:`\nu^* = 4/3`, so that :math:`D^* = 3/4` ...
 
-    >>> round(float(mass_collision_frequency(0.5, 0.5, 0.5, 1.0, 2.0, 2.0, 0.0, 0.0, 3)), 12)
+    >>> from granmix.theory.parameters import mixture, species_pair
+    >>> p = species_pair(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), 2.0, 2.0, 0.0, 0.0)  # elastic, equal halves
+    >>> round(float(mass_collision_frequency(p, 3)), 12)
     1.333333333333
     """
-    x2 = 1.0 - x1
-    s = theta1 + theta2
-    corr = (c1 * x1 * mu12 * theta2 * theta2 + c2 * x2 * mu21 * theta1 * theta1) / (16.0 * s * s)
+    s = p.theta_i + p.theta_j
+    corr = (p.c_i * p.x_i * p.mu_ij * p.theta_j * p.theta_j + p.c_j * p.x_j * p.mu_ji * p.theta_i * p.theta_i) / (
+        16.0 * s * s)
     return (
-        2.0 * dimension_prefactor(d) / d * (1.0 + alpha12) * np.sqrt(s / (theta1 * theta2))
-        * (x1 * mu12 + x2 * mu21 - corr)
+        2.0 * dimension_prefactor(d) / d * (1.0 + p.alpha_ij) * np.sqrt(s / (p.theta_i * p.theta_j))
+        * (p.x_i * p.mu_ij + p.x_j * p.mu_ji - corr)
     )
 
 
@@ -113,7 +115,7 @@ def _heat_kernel_M(t, w, d):
 
 
 @jitable
-def heat_frequency_self(x_i, x_j, s_ii, theta_i, theta_j, alpha_ii, alpha_ij, mu_ji, c_i, c_j, d):
+def heat_frequency_self(p, d):
     r"""Diagonal heat-flux collision frequency :math:`\nu_{ii}` (second Sonine).
 
     .. math::
@@ -129,18 +131,9 @@ def heat_frequency_self(x_i, x_j, s_ii, theta_i, theta_j, alpha_ii, alpha_ij, mu
 
     Parameters
     ----------
-    x_i, x_j : array_like
-        Mole fractions, dimensionless.
-    s_ii : array_like
-        :math:`(\sigma_i/\sigma_{12})^{d-1}`, dimensionless.
-    theta_i, theta_j : array_like
-        :math:`\theta` parameters, dimensionless.
-    alpha_ii, alpha_ij : array_like
-        Restitution coefficients, dimensionless.
-    mu_ji : array_like
-        :math:`m_j/(m_i+m_j)`, dimensionless.
-    c_i, c_j : array_like
-        Fourth cumulants, dimensionless.
+    p : Pair
+        The ordered pair :math:`(i, j)`; uses ``x_i, x_j, s_ii, theta_i, theta_j, alpha_ii,
+        alpha_ij, mu_ji, c_i, c_j``, all dimensionless.
     d : int or float
         Spatial dimension.
 
@@ -149,31 +142,37 @@ def heat_frequency_self(x_i, x_j, s_ii, theta_i, theta_j, alpha_ii, alpha_ij, mu
     ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eqs. (A12), (A14), (A16); ``docs/theory.md``, Sec. 5.
+
     Examples
     --------
     One elastic gas split into two equal "species": :math:`\nu_{11} + \nu_{12}` is the
     one-component :math:`\nu_\kappa = 2/3` (in units of :math:`nT/\eta_0`), i.e. 16/15 in
     units of :math:`\nu_0`, whence :math:`\kappa = (75/64)\sqrt{T/\pi m}/\sigma^2`:
 
-    >>> n11 = heat_frequency_self(0.5, 0.5, 1.0, 2.0, 2.0, 1.0, 1.0, 0.5, 0.0, 0.0, 3)
-    >>> n12 = heat_frequency_cross(0.5, 0.5, 0.5, 1.0, 2.0, 2.0, 0.0, 3)
-    >>> round(float(n11 + n12), 12)
+    >>> from granmix.theory.parameters import mixture, species_pair
+    >>> p = species_pair(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), 2.0, 2.0, 0.0, 0.0)  # elastic, equal halves
+    >>> round(float(heat_frequency_self(p, 3) + heat_frequency_cross(p, 3)), 12)
     1.066666666667
     """
-    w = mu_ji * (1.0 + alpha_ij)
-    t = theta_i / theta_j
+    w = p.mu_ji * (1.0 + p.alpha_ij)
+    t = p.theta_i / p.theta_j
     h0, hc = _heat_kernel_L(t, w, d)
     pd = dimension_prefactor(d)
+    a = p.alpha_ii
     self_part = (
-        np.sqrt(2.0) * pd / (4.0 * d * (d + 2.0)) * x_i * s_ii / np.sqrt(theta_i) * (1.0 + alpha_ii)
-        * (11.0 * d + 16.0 - 3.0 * (d + 8.0) * alpha_ii + c_i / 64.0 * (5.0 * d + 4.0 + 3.0 * (d - 4.0) * alpha_ii))
+        np.sqrt(2.0) * pd / (4.0 * d * (d + 2.0)) * p.x_i * p.s_ii / np.sqrt(p.theta_i) * (1.0 + a)
+        * (11.0 * d + 16.0 - 3.0 * (d + 8.0) * a + p.c_i / 64.0 * (5.0 * d + 4.0 + 3.0 * (d - 4.0) * a))
     )
-    cross_part = -4.0 * pd / (d * (d + 2.0)) * x_j * theta_i / (theta_j * np.sqrt(theta_j)) * (h0 + c_j * hc)
+    cross_part = -4.0 * pd / (d * (d + 2.0)) * p.x_j * p.theta_i / (p.theta_j * np.sqrt(p.theta_j)) * (
+        h0 + p.c_j * hc)
     return self_part + cross_part
 
 
 @jitable
-def heat_frequency_cross(x_j, mu_ij, mu_ji, alpha_ij, theta_i, theta_j, c_i, d):
+def heat_frequency_cross(p, d):
     r"""Off-diagonal heat-flux collision frequency :math:`\nu_{ij}` (second Sonine).
 
     .. math::
@@ -187,16 +186,9 @@ def heat_frequency_cross(x_j, mu_ij, mu_ji, alpha_ij, theta_i, theta_j, c_i, d):
 
     Parameters
     ----------
-    x_j : array_like
-        Mole fraction of species :math:`j`, dimensionless.
-    mu_ij, mu_ji : array_like
-        Mass fractions, dimensionless.
-    alpha_ij : array_like
-        Unlike restitution coefficient, dimensionless.
-    theta_i, theta_j : array_like
-        :math:`\theta` parameters, dimensionless.
-    c_i : array_like
-        Fourth cumulant of species :math:`i`, dimensionless.
+    p : Pair
+        The ordered pair :math:`(i, j)`; uses ``x_j, mu_ij, mu_ji, alpha_ij, theta_i,
+        theta_j, c_i``, all dimensionless.
     d : int or float
         Spatial dimension.
 
@@ -205,17 +197,23 @@ def heat_frequency_cross(x_j, mu_ij, mu_ji, alpha_ij, theta_i, theta_j, c_i, d):
     ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eqs. (A13), (A15), (A17); ``docs/theory.md``, Sec. 5.
+
     Examples
     --------
-    >>> round(float(heat_frequency_cross(0.5, 0.5, 0.5, 1.0, 2.0, 2.0, 0.0, 3)), 12)
+    >>> from granmix.theory.parameters import mixture, species_pair
+    >>> p = species_pair(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), 2.0, 2.0, 0.0, 0.0)  # elastic, equal halves
+    >>> round(float(heat_frequency_cross(p, 3)), 12)
     -0.45
     """
-    w = mu_ji * (1.0 + alpha_ij)
-    t = theta_i / theta_j
+    w = p.mu_ji * (1.0 + p.alpha_ij)
+    t = p.theta_i / p.theta_j
     h0, hc = _heat_kernel_M(t, w, d)
-    return -4.0 * dimension_prefactor(d) / (d * (d + 2.0)) * (mu_ji / mu_ij) * x_j / np.sqrt(theta_i) * (
+    return -4.0 * dimension_prefactor(d) / (d * (d + 2.0)) * (p.mu_ji / p.mu_ij) * p.x_j / np.sqrt(p.theta_i) * (
         t * t * np.sqrt(t)
-    ) * (h0 + c_i * hc)
+    ) * (h0 + p.c_i * hc)
 
 
 @jitable
@@ -245,7 +243,7 @@ def _coupling_kernel_M(t, w, d):
 
 
 @jitable
-def heat_mass_coupling(x_i, x_j, s_ii, mu_ij, mu_ji, alpha_ii, alpha_ij, theta_i, theta_j, c_i, c_j, d):
+def heat_mass_coupling(p, d):
     r"""Heat–mass coupling frequency :math:`\tau_{ij}` (GMD06 Eq. (A11), generalized).
 
     The collision operator acting on the first-Sonine *mass* part of :math:`f^{(1)}`
@@ -271,18 +269,9 @@ def heat_mass_coupling(x_i, x_j, s_ii, mu_ij, mu_ji, alpha_ii, alpha_ij, theta_i
 
     Parameters
     ----------
-    x_i, x_j : array_like
-        Mole fractions, dimensionless.
-    s_ii : array_like
-        :math:`(\sigma_i/\sigma_{12})^{d-1}`, dimensionless.
-    mu_ij, mu_ji : array_like
-        Mass fractions, dimensionless.
-    alpha_ii, alpha_ij : array_like
-        Restitution coefficients, dimensionless.
-    theta_i, theta_j : array_like
-        :math:`\theta` parameters, dimensionless.
-    c_i, c_j : array_like
-        Fourth cumulants, dimensionless.
+    p : Pair
+        The ordered pair :math:`(i, j)`; uses ``x_i, x_j, s_ii, mu_ij, mu_ji, alpha_ii,
+        alpha_ij, theta_i, theta_j, c_i, c_j``, all dimensionless.
     d : int or float
         Spatial dimension.
 
@@ -291,33 +280,41 @@ def heat_mass_coupling(x_i, x_j, s_ii, mu_ij, mu_ji, alpha_ii, alpha_ij, theta_i
     ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eqs. (A11), (A14)–(A15); ``docs/theory.md``, Sec. 5.
+
     Examples
     --------
     Elastic mechanically equivalent species (the coupling that gives self-diffusion its
     higher Sonine corrections), :math:`\tau_{12} = 2/(15x_1)`:
 
-    >>> round(float(heat_mass_coupling(0.5, 0.5, 1.0, 0.5, 0.5, 1.0, 1.0, 2.0, 2.0, 0.0, 0.0, 3)), 12)
+    >>> from granmix.theory.parameters import mixture, species_pair
+    >>> p = species_pair(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), 2.0, 2.0, 0.0, 0.0)  # elastic, equal halves
+    >>> round(float(heat_mass_coupling(p, 3)), 12)
     0.266666666667
     """
     pd = dimension_prefactor(d)
-    t = theta_i / theta_j
-    w = mu_ji * (1.0 + alpha_ij)
+    t = p.theta_i / p.theta_j
+    w = p.mu_ji * (1.0 + p.alpha_ij)
     k0, kc = _coupling_kernel_L(t, w, d)
     m0, mc = _coupling_kernel_M(t, w, d)
     sq2 = np.sqrt(2.0)
-    omega_ii = pd / d * x_i * s_ii / (theta_i * np.sqrt(theta_i)) * (
-        sq2 / 4.0 * (d + 2.0) * (1.0 - alpha_ii * alpha_ii)
-        - sq2 / 256.0 * (1.0 + alpha_ii) * (13.0 * d + 14.0 + 3.0 * (d - 10.0) * alpha_ii) * c_i
-    ) - pd / d * x_j / (theta_j * np.sqrt(theta_j)) * (k0 + c_j * kc)
-    omega_ij = -pd / d * (mu_ij * theta_j) / (mu_ji * theta_i) * x_i / (theta_j * np.sqrt(theta_j)) * (m0 + c_i * mc)
-    return 4.0 / (d + 2.0) * mu_ji * mu_ji * theta_i**3 / x_i * (omega_ii - omega_ij)
+    a = p.alpha_ii
+    omega_ii = pd / d * p.x_i * p.s_ii / (p.theta_i * np.sqrt(p.theta_i)) * (
+        sq2 / 4.0 * (d + 2.0) * (1.0 - a * a)
+        - sq2 / 256.0 * (1.0 + a) * (13.0 * d + 14.0 + 3.0 * (d - 10.0) * a) * p.c_i
+    ) - pd / d * p.x_j / (p.theta_j * np.sqrt(p.theta_j)) * (k0 + p.c_j * kc)
+    omega_ij = -pd / d * (p.mu_ij * p.theta_j) / (p.mu_ji * p.theta_i) * p.x_i / (p.theta_j * np.sqrt(p.theta_j)) * (
+        m0 + p.c_i * mc)
+    return 4.0 / (d + 2.0) * p.mu_ji * p.mu_ji * p.theta_i**3 / p.x_i * (omega_ii - omega_ij)
 
 
 # --- shear viscosity ---------------------------------------------------------------------
 
 
 @jitable
-def viscosity_frequency_self(x_i, x_j, s_ii, theta_i, theta_j, alpha_ii, alpha_ij, mu_ji, c_i, c_j, d):
+def viscosity_frequency_self(p, d):
     r"""Diagonal viscosity collision frequency :math:`\lambda_{ii}` (GMD06 Eq. (A25)).
 
     .. math::
@@ -332,8 +329,9 @@ def viscosity_frequency_self(x_i, x_j, s_ii, theta_i, theta_j, alpha_ii, alpha_i
 
     Parameters
     ----------
-    x_i, x_j, s_ii, theta_i, theta_j, alpha_ii, alpha_ij, mu_ji, c_i, c_j : array_like
-        As in :func:`heat_frequency_self`; all dimensionless.
+    p : Pair
+        The ordered pair :math:`(i, j)`; uses ``x_i, x_j, s_ii, theta_i, theta_j, alpha_ii,
+        alpha_ij, mu_ji, c_i, c_j``, all dimensionless.
     d : int or float
         Spatial dimension.
 
@@ -342,33 +340,38 @@ def viscosity_frequency_self(x_i, x_j, s_ii, theta_i, theta_j, alpha_ii, alpha_i
     ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eq. (A25); ``docs/theory.md``, Sec. 6.
+
     Examples
     --------
     Elastic one-component gas split into two equal halves:
 
-    >>> l11 = viscosity_frequency_self(0.5, 0.5, 1.0, 2.0, 2.0, 1.0, 1.0, 0.5, 0.0, 0.0, 3)
-    >>> l12 = viscosity_frequency_cross(0.5, 0.5, 0.5, 1.0, 2.0, 2.0, 0.0, 3)
-    >>> round(float(l11 + l12), 12)   # = 8/5, i.e. eta nu0/(nT) = 1/(l11+l12) = 5/8
+    >>> from granmix.theory.parameters import mixture, species_pair
+    >>> p = species_pair(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), 2.0, 2.0, 0.0, 0.0)  # elastic, equal halves
+    >>> round(float(viscosity_frequency_self(p, 3) + viscosity_frequency_cross(p, 3)), 12)   # = 8/5
     1.6
     """
     pd = dimension_prefactor(d)
-    t = theta_i / theta_j
+    t = p.theta_i / p.theta_j
     u = 1.0 + t
-    w = mu_ji * (1.0 + alpha_ij)
+    w = p.mu_ji * (1.0 + p.alpha_ij)
     su = np.sqrt(u)
+    a = p.alpha_ii
     self_part = (
-        np.sqrt(2.0) * pd / (d * (d + 2.0)) * x_i * s_ii / np.sqrt(theta_i) * (1.0 + alpha_ii)
-        * (2.0 * d + 3.0 - 3.0 * alpha_ii) * (1.0 - c_i / 64.0)
+        np.sqrt(2.0) * pd / (d * (d + 2.0)) * p.x_i * p.s_ii / np.sqrt(p.theta_i) * (1.0 + a)
+        * (2.0 * d + 3.0 - 3.0 * a) * (1.0 - p.c_i / 64.0)
     )
-    cross_part = 2.0 * pd / (d * (d + 2.0)) * x_j * w / np.sqrt(theta_i) * (
+    cross_part = 2.0 * pd / (d * (d + 2.0)) * p.x_j * w / np.sqrt(p.theta_i) * (
         (2.0 * (d + 2.0) * t + 2.0 * (d + 3.0) - 3.0 * w * u) / su
-        + t * t / (16.0 * u * u * su) * (3.0 * w * u - 2.0 * (d + 2.0) * t - 2.0 * (d - 1.0)) * c_j
+        + t * t / (16.0 * u * u * su) * (3.0 * w * u - 2.0 * (d + 2.0) * t - 2.0 * (d - 1.0)) * p.c_j
     )
     return self_part + cross_part
 
 
 @jitable
-def viscosity_frequency_cross(x_j, mu_ij, mu_ji, alpha_ij, theta_i, theta_j, c_i, d):
+def viscosity_frequency_cross(p, d):
     r"""Off-diagonal viscosity collision frequency :math:`\lambda_{ij}` (GMD06 Eq. (A26)).
 
     .. math::
@@ -380,8 +383,9 @@ def viscosity_frequency_cross(x_j, mu_ij, mu_ji, alpha_ij, theta_i, theta_j, c_i
 
     Parameters
     ----------
-    x_j, mu_ij, mu_ji, alpha_ij, theta_i, theta_j, c_i : array_like
-        As in :func:`heat_frequency_cross`; all dimensionless.
+    p : Pair
+        The ordered pair :math:`(i, j)`; uses ``x_j, mu_ij, mu_ji, alpha_ij, theta_i,
+        theta_j, c_i``, all dimensionless.
     d : int or float
         Spatial dimension.
 
@@ -390,16 +394,22 @@ def viscosity_frequency_cross(x_j, mu_ij, mu_ji, alpha_ij, theta_i, theta_j, c_i
     ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eq. (A26); ``docs/theory.md``, Sec. 6.
+
     Examples
     --------
-    >>> round(float(viscosity_frequency_cross(0.5, 0.5, 0.5, 1.0, 2.0, 2.0, 0.0, 3)), 12)
+    >>> from granmix.theory.parameters import mixture, species_pair
+    >>> p = species_pair(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), 2.0, 2.0, 0.0, 0.0)  # elastic, equal halves
+    >>> round(float(viscosity_frequency_cross(p, 3)), 12)
     -0.266666666667
     """
     pd = dimension_prefactor(d)
-    t = theta_i / theta_j
+    t = p.theta_i / p.theta_j
     u = 1.0 + t
-    w = mu_ji * (1.0 + alpha_ij)
+    w = p.mu_ji * (1.0 + p.alpha_ij)
     su = np.sqrt(u)
-    return 2.0 * pd / (d * (d + 2.0)) * x_j * (mu_ji * mu_ji / mu_ij) * (1.0 + alpha_ij) * t * t / np.sqrt(
-        theta_i
-    ) * ((2.0 - 3.0 * w * u) / su + (3.0 * w * u - 8.0 * t - 2.0) * c_i / (16.0 * u * u * su))
+    return 2.0 * pd / (d * (d + 2.0)) * p.x_j * (p.mu_ji * p.mu_ji / p.mu_ij) * (1.0 + p.alpha_ij) * t * t / np.sqrt(
+        p.theta_i
+    ) * ((2.0 - 3.0 * w * u) / su + (3.0 * w * u - 8.0 * t - 2.0) * p.c_i / (16.0 * u * u * su))

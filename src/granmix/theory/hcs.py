@@ -20,26 +20,32 @@ Units and conventions
 * The cumulant :math:`c_i` is defined by
   :math:`\langle V^4\rangle_i = d(d+2)(T_i/m_i)^2(1 + c_i/2)`, i.e. :math:`c_i = 2a_{2,i}`.
 
-Pair functions take the *ordered* pair :math:`(i, j)` through
-:math:`t = \theta_i/\theta_j`, :math:`u = 1 + t` and :math:`w = \mu_{ji}(1+\alpha_{ij})`.
+Pair functions take the *ordered* pair :math:`(i, j)` as a
+:class:`~granmix.theory.parameters.Pair` record and use :math:`t = \theta_i/\theta_j`,
+:math:`u = 1 + t` and :math:`w = \mu_{ji}(1+\alpha_{ij})`; mixture functions take a
+:class:`~granmix.theory.parameters.Mixture`.
 """
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from .._jit import jitable
-from .parameters import dimension_prefactor, mass_fractions, size_factors
+from .parameters import dimension_prefactor, species_pair, swapped
 
 __all__ = [
     "species_temperature_ratios",
     "theta_parameters",
     "cooling_rate_self",
     "cooling_rate_cross",
-    "cooling_rates_from_theta",
+    "cooling_rates",
+    "hcs_pair",
     "partial_cooling_rates",
     "temperature_ratio_condition",
-    "cumulant_coefficients_from_theta",
+    "CumulantCoefficients",
+    "cumulant_coefficients",
     "cumulants_from_coefficients",
     "cumulant_equation_coefficients",
     "cumulants_for_gamma",
@@ -111,7 +117,7 @@ def theta_parameters(gamma1, gamma2, mu12, mu21):
 
 
 @jitable
-def cooling_rate_self(x_i, s_ii, theta_i, alpha_ii, c_i, d):
+def cooling_rate_self(p, d):
     r"""Contribution of like collisions :math:`i`-:math:`i` to :math:`\zeta_i^*`.
 
     .. math::
@@ -125,16 +131,10 @@ def cooling_rate_self(x_i, s_ii, theta_i, alpha_ii, c_i, d):
 
     Parameters
     ----------
-    x_i : array_like
-        Mole fraction of species :math:`i`, dimensionless.
-    s_ii : array_like
-        :math:`(\sigma_i/\sigma_{12})^{d-1}`, dimensionless.
-    theta_i : array_like
-        :math:`\theta_i`, dimensionless.
-    alpha_ii : array_like
-        Restitution coefficient, dimensionless, in (0, 1].
-    c_i : array_like
-        Fourth cumulant of species :math:`i`, dimensionless.
+    p : Pair
+        The ordered pair :math:`(i, j)`; uses ``x_i`` (mole fraction), ``s_ii``
+        (:math:`(\sigma_i/\sigma_{12})^{d-1}`), ``theta_i``, ``alpha_ii`` (in (0, 1]) and
+        ``c_i`` (fourth cumulant), all dimensionless.
     d : int or float
         Spatial dimension.
 
@@ -143,17 +143,23 @@ def cooling_rate_self(x_i, s_ii, theta_i, alpha_ii, c_i, d):
     ndarray
         :math:`\zeta_{ii}/\nu_0`, dimensionless.
 
+    References
+    ----------
+    GMD06 Eq. (A2); ``docs/theory.md``, Sec. 2.
+
     Examples
     --------
-    >>> round(float(cooling_rate_self(1.0, 1.0, 2.0, 0.8, 0.0, 3)), 12)  # one-component gas
+    >>> from granmix.theory.parameters import mixture, species_pair
+    >>> p = species_pair(mixture(1.0, 1.0, 1.0, 0.8, 0.8, 0.8, 3), 2.0, 2.0, 0.0, 0.0)
+    >>> round(float(cooling_rate_self(p, 3)), 12)  # one-component gas
     0.24
     """
     pref = 1.4142135623730951 * dimension_prefactor(d) / d
-    return pref * x_i * s_ii / np.sqrt(theta_i) * (1.0 - alpha_ii * alpha_ii) * (1.0 + 3.0 * c_i / 32.0)
+    return pref * p.x_i * p.s_ii / np.sqrt(p.theta_i) * (1.0 - p.alpha_ii * p.alpha_ii) * (1.0 + 3.0 * p.c_i / 32.0)
 
 
 @jitable
-def cooling_rate_cross(x_j, mu_ji, alpha_ij, theta_i, theta_j, c_i, c_j, d):
+def cooling_rate_cross(p, d):
     r"""Contribution of unlike collisions :math:`i`-:math:`j` to :math:`\zeta_i^*`.
 
     .. math::
@@ -171,16 +177,9 @@ def cooling_rate_cross(x_j, mu_ji, alpha_ij, theta_i, theta_j, c_i, c_j, d):
 
     Parameters
     ----------
-    x_j : array_like
-        Mole fraction of the collision partner, dimensionless.
-    mu_ji : array_like
-        :math:`m_j/(m_i+m_j)`, dimensionless.
-    alpha_ij : array_like
-        Restitution coefficient for unlike collisions, dimensionless, in (0, 1].
-    theta_i, theta_j : array_like
-        :math:`\theta` parameters of the two species, dimensionless.
-    c_i, c_j : array_like
-        Fourth cumulants, dimensionless.
+    p : Pair
+        The ordered pair :math:`(i, j)`; uses ``x_j``, ``mu_ji``, ``alpha_ij``, ``theta_i``,
+        ``theta_j``, ``c_i``, ``c_j``, all dimensionless.
     d : int or float
         Spatial dimension.
 
@@ -189,43 +188,38 @@ def cooling_rate_cross(x_j, mu_ji, alpha_ij, theta_i, theta_j, c_i, c_j, d):
     ndarray
         :math:`\zeta_{ij}/\nu_0`, dimensionless.
 
+    References
+    ----------
+    GMD06 Eq. (A2); ``docs/theory.md``, Sec. 2.
+
     Examples
     --------
-    >>> round(float(cooling_rate_cross(1.0, 0.5, 0.8, 2.0, 2.0, 0.0, 0.0, 3)), 12)
+    >>> from granmix.theory.parameters import mixture, species_pair
+    >>> p = species_pair(mixture(1.0, 1.0, 0.0, 0.8, 0.8, 0.8, 3), 2.0, 2.0, 0.0, 0.0)
+    >>> round(float(cooling_rate_cross(p, 3)), 12)
     0.24
     """
-    t = theta_i / theta_j
+    t = p.theta_i / p.theta_j
     u = 1.0 + t
-    w = mu_ji * (1.0 + alpha_ij)
+    w = p.mu_ji * (1.0 + p.alpha_ij)
     su = np.sqrt(u)
-    body = su * (1.0 - 0.5 * w * u) + ((8.0 * t + 6.0 - 3.0 * w * u) * c_i - t * t * (2.0 + 3.0 * w * u) * c_j) / (
-        32.0 * u * su
-    )
-    return 4.0 * dimension_prefactor(d) / d * x_j * mu_ji * (1.0 + alpha_ij) / np.sqrt(theta_i) * body
+    body = su * (1.0 - 0.5 * w * u) + ((8.0 * t + 6.0 - 3.0 * w * u) * p.c_i
+                                       - t * t * (2.0 + 3.0 * w * u) * p.c_j) / (32.0 * u * su)
+    return 4.0 * dimension_prefactor(d) / d * p.x_j * p.mu_ji * (1.0 + p.alpha_ij) / np.sqrt(p.theta_i) * body
 
 
 @jitable
-def cooling_rates_from_theta(theta1, theta2, x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12, c1, c2, d):
-    r"""Partial cooling rates :math:`\zeta_1^*, \zeta_2^*` from the :math:`\theta_i`.
+def cooling_rates(p, d):
+    r"""Partial cooling rates :math:`\zeta_1^*, \zeta_2^*` of the pair :math:`(1, 2)`.
 
     :math:`\zeta_i^* = \zeta_{ii}^* + \zeta_{ij}^*` (:func:`cooling_rate_self`,
-    :func:`cooling_rate_cross`); the low-level form of :func:`partial_cooling_rates` for
-    callers that already hold the mass and size factors.
+    :func:`cooling_rate_cross`), for :math:`(i, j) = (1, 2)` and its :func:`swapped` pair.
 
     Parameters
     ----------
-    theta1, theta2 : array_like
-        :math:`\theta_i`, dimensionless.
-    x1 : array_like
-        Mole fraction of species 1, dimensionless.
-    s11, s22 : array_like
-        :math:`(\sigma_i/\sigma_{12})^{d-1}`, dimensionless (:func:`~granmix.theory.parameters.size_factors`).
-    mu12, mu21 : array_like
-        Mass fractions, dimensionless.
-    alpha11, alpha22, alpha12 : array_like
-        Restitution coefficients, dimensionless.
-    c1, c2 : array_like
-        Fourth cumulants, dimensionless.
+    p : Pair
+        The pair :math:`(1, 2)` (:func:`hcs_pair` or
+        :func:`~granmix.theory.parameters.species_pair`).
     d : int or float
         Spatial dimension.
 
@@ -234,22 +228,54 @@ def cooling_rates_from_theta(theta1, theta2, x1, s11, s22, mu12, mu21, alpha11, 
     zeta1, zeta2 : ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eq. (A2) (erratum E1).
+
     Examples
     --------
-    >>> [round(float(z), 12) for z in cooling_rates_from_theta(2.0, 2.0, 0.5, 1.0, 1.0, 0.5, 0.5,
-    ...                                                          0.8, 0.8, 0.8, 0.0, 0.0, 3)]
+    >>> from granmix.theory.parameters import mixture, species_pair
+    >>> p = species_pair(mixture(1.0, 1.0, 0.5, 0.8, 0.8, 0.8, 3), 2.0, 2.0, 0.0, 0.0)
+    >>> [round(float(z), 12) for z in cooling_rates(p, 3)]
     [0.24, 0.24]
     """
-    x2 = 1.0 - x1
-    z1 = cooling_rate_self(x1, s11, theta1, alpha11, c1, d) + cooling_rate_cross(
-        x2, mu21, alpha12, theta1, theta2, c1, c2, d)
-    z2 = cooling_rate_self(x2, s22, theta2, alpha22, c2, d) + cooling_rate_cross(
-        x1, mu12, alpha12, theta2, theta1, c2, c1, d)
-    return z1, z2
+    q = swapped(p)
+    return cooling_rate_self(p, d) + cooling_rate_cross(p, d), cooling_rate_self(q, d) + cooling_rate_cross(q, d)
 
 
 @jitable
-def partial_cooling_rates(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12, c1, c2, d):
+def hcs_pair(m, gamma, c1, c2):
+    r"""The pair :math:`(1, 2)` of the mixture ``m`` at the temperature ratio :math:`\gamma`.
+
+    :math:`\gamma_i` from :func:`species_temperature_ratios`, :math:`\theta_i` from
+    :func:`theta_parameters`.
+
+    Parameters
+    ----------
+    m : Mixture
+        The mixture (:func:`~granmix.theory.parameters.mixture`).
+    gamma : array_like
+        :math:`T_1/T_2`, dimensionless, > 0 (real or complex).
+    c1, c2 : array_like
+        Fourth cumulants, dimensionless.
+
+    Returns
+    -------
+    Pair
+
+    Examples
+    --------
+    >>> from granmix.theory.parameters import mixture
+    >>> hcs_pair(mixture(1.0, 1.0, 0.5, 0.8, 0.8, 0.8, 3), 1.0, 0.0, 0.0).theta_i
+    2.0
+    """
+    g1, g2 = species_temperature_ratios(gamma, m.x1)
+    t1, t2 = theta_parameters(g1, g2, m.mu12, m.mu21)
+    return species_pair(m, t1, t2, c1, c2)
+
+
+@jitable
+def partial_cooling_rates(m, gamma, c1, c2, d):
     r"""Reduced partial cooling rates :math:`\zeta_1^*, \zeta_2^*` at a given :math:`\gamma`.
 
     .. math::
@@ -263,14 +289,10 @@ def partial_cooling_rates(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, a
 
     Parameters
     ----------
+    m : Mixture
+        The mixture (:func:`~granmix.theory.parameters.mixture`).
     gamma : array_like
         Trial temperature ratio :math:`T_1/T_2`, dimensionless, > 0.
-    x1 : array_like
-        Mole fraction of species 1, dimensionless.
-    mass_ratio, size_ratio : array_like
-        :math:`m_1/m_2` and :math:`\sigma_1/\sigma_2`, dimensionless.
-    alpha11, alpha22, alpha12 : array_like
-        Restitution coefficients, dimensionless.
     c1, c2 : array_like
         Fourth cumulants, dimensionless (0 for the Maxwellian approximation).
     d : int or float
@@ -281,23 +303,25 @@ def partial_cooling_rates(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, a
     zeta1, zeta2 : ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eq. (A2).
+
     Examples
     --------
     Mechanically equivalent species at :math:`\gamma = 1` cool at the one-component rate
     :math:`\zeta^* = \tfrac23(1-\alpha^2)`:
 
-    >>> [round(float(z), 12) for z in partial_cooling_rates(1.0, 0.3, 1.0, 1.0, 0.8, 0.8, 0.8, 0.0, 0.0, 3)]
+    >>> from granmix.theory.parameters import mixture
+    >>> [round(float(z), 12) for z in partial_cooling_rates(mixture(1.0, 1.0, 0.3, 0.8, 0.8, 0.8, 3),
+    ...                                                      1.0, 0.0, 0.0, 3)]
     [0.24, 0.24]
     """
-    mu12, mu21 = mass_fractions(mass_ratio)
-    s11, s22 = size_factors(size_ratio, d)
-    g1, g2 = species_temperature_ratios(gamma, x1)
-    t1, t2 = theta_parameters(g1, g2, mu12, mu21)
-    return cooling_rates_from_theta(t1, t2, x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12, c1, c2, d)
+    return cooling_rates(hcs_pair(m, gamma, c1, c2), d)
 
 
 @jitable
-def temperature_ratio_condition(gamma, x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12):
+def temperature_ratio_condition(m, gamma):
     r"""The HCS condition :math:`\zeta_1^* = \zeta_2^*` for Maxwellian states, reduced.
 
     With :math:`c_i = 0`, :math:`\zeta_1^* - \zeta_2^* = (P_d/d)\sqrt{\gamma_2}\,G(\gamma)`,
@@ -320,32 +344,41 @@ def temperature_ratio_condition(gamma, x1, s11, s22, mu12, mu21, alpha11, alpha2
 
     Parameters
     ----------
+    m : Mixture
+        The mixture (:func:`~granmix.theory.parameters.mixture`); uses ``x1, x2, s11, s22,
+        mu12, mu21, alpha11, alpha22, alpha12``.
     gamma : array_like
         Trial :math:`T_1/T_2`, dimensionless, > 0.
-    x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12 : array_like
-        Dimensionless mixture parameters (see :func:`cooling_rates_from_theta`).
 
     Returns
     -------
     ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eq. (A2).
+
     Examples
     --------
     Equal species are in equipartition, :math:`G(1) = 0`:
 
-    >>> abs(float(temperature_ratio_condition(1.0, 0.3, 1.0, 1.0, 0.5, 0.5, 0.7, 0.7, 0.7))) < 1e-15
+    >>> from granmix.theory.parameters import mixture
+    >>> abs(float(temperature_ratio_condition(mixture(1.0, 1.0, 0.3, 0.7, 0.7, 0.7, 3), 1.0))) < 1e-15
     True
     """
-    x2 = 1.0 - x1
+    x1 = m.x1
+    x2 = m.x2
+    mu12 = m.mu12
+    mu21 = m.mu21
     mu = mu12 / mu21
-    w12 = mu21 * (1.0 + alpha12)
-    w21 = mu12 * (1.0 + alpha12)
+    w12 = mu21 * (1.0 + m.alpha12)
+    w21 = mu12 * (1.0 + m.alpha12)
     sq2 = 1.4142135623730951
-    self_part = sq2 * (x1 * s11 * np.sqrt(mu21 * gamma) * (1.0 - alpha11 * alpha11)
-                       - x2 * s22 * np.sqrt(mu12) * (1.0 - alpha22 * alpha22))
+    self_part = sq2 * (x1 * m.s11 * np.sqrt(mu21 * gamma) * (1.0 - m.alpha11 * m.alpha11)
+                       - x2 * m.s22 * np.sqrt(mu12) * (1.0 - m.alpha22 * m.alpha22))
     cross = x2 * mu21 * (1.0 - 0.5 * w12 * (1.0 + mu / gamma)) - x1 * mu12 * (1.0 - 0.5 * w21 * (1.0 + gamma / mu))
-    return self_part + 4.0 * (1.0 + alpha12) * np.sqrt(mu21 * gamma + mu12) * cross
+    return self_part + 4.0 * (1.0 + m.alpha12) * np.sqrt(mu21 * gamma + mu12) * cross
 
 
 @jitable
@@ -378,47 +411,65 @@ def _cumulant_cross(t, w, d):
     return e0, e1, e2
 
 
+class CumulantCoefficients(NamedTuple):
+    r"""Coefficients of the linearized fourth-moment equations
+    :math:`A_1 + B_1c_1 + C_1c_2 = 0`, :math:`A_2 + B_2c_2 + C_2c_1 = 0` (dimensionless)."""
+
+    A1: float
+    B1: float
+    C1: float
+    A2: float
+    B2: float
+    C2: float
+
+
 @jitable
-def cumulant_coefficients_from_theta(theta1, theta2, x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12, d):
-    r"""Low-level form of :func:`cumulant_equation_coefficients` (from the :math:`\theta_i`).
+def cumulant_coefficients(p, d):
+    r"""Coefficients of the cumulant equations of the pair :math:`(1, 2)` (see
+    :func:`cumulant_equation_coefficients`).
 
     Parameters
     ----------
-    theta1, theta2, x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12 : array_like
-        Dimensionless (see :func:`cooling_rates_from_theta`).
+    p : Pair
+        The pair :math:`(1, 2)` at the trial :math:`\gamma` (its ``c_i`` are not used).
     d : int or float
         Spatial dimension.
 
     Returns
     -------
-    A1, B1, C1, A2, B2, C2 : ndarray
-        Dimensionless.
+    CumulantCoefficients
+
+    References
+    ----------
+    ``docs/theory.md``, Sec. 2.
 
     Examples
     --------
-    >>> A1, B1, C1, A2, B2, C2 = cumulant_coefficients_from_theta(2.0, 2.0, 0.5, 1.0, 1.0, 0.5, 0.5,
-    ...                                                            0.8, 0.8, 0.8, 3)
-    >>> bool(abs(A1 - A2) < 1e-15 and abs(B1 - B2) < 1e-15)
+    >>> from granmix.theory.parameters import mixture, species_pair
+    >>> k = cumulant_coefficients(species_pair(mixture(1.0, 1.0, 0.5, 0.8, 0.8, 0.8, 3), 2.0, 2.0, 0.0, 0.0), 3)
+    >>> bool(abs(k.A1 - k.A2) < 1e-15 and abs(k.B1 - k.B2) < 1e-15)
     True
     """
-    x2 = 1.0 - x1
-    f1 = 1.0 / (theta1 * theta1 * np.sqrt(theta1))
-    f2 = 1.0 / (theta2 * theta2 * np.sqrt(theta2))
-    a11, b11 = _cumulant_self(alpha11, d)
-    a22, b22 = _cumulant_self(alpha22, d)
-    e0, e1, e2 = _cumulant_cross(theta1 / theta2, mu21 * (1.0 + alpha12), d)
-    h0, h1, h2 = _cumulant_cross(theta2 / theta1, mu12 * (1.0 + alpha12), d)
-    A1 = x1 * s11 * f1 * a11 + x2 * f2 * e0
-    B1 = x1 * s11 * f1 * b11 + x2 * f2 * e1
-    C1 = x2 * f2 * e2
-    A2 = x2 * s22 * f2 * a22 + x1 * f1 * h0
-    B2 = x2 * s22 * f2 * b22 + x1 * f1 * h1
-    C2 = x1 * f1 * h2
-    return A1, B1, C1, A2, B2, C2
+    f1 = 1.0 / (p.theta_i * p.theta_i * np.sqrt(p.theta_i))
+    f2 = 1.0 / (p.theta_j * p.theta_j * np.sqrt(p.theta_j))
+    a11, b11 = _cumulant_self(p.alpha_ii, d)
+    a22, b22 = _cumulant_self(p.alpha_jj, d)
+    e0, e1, e2 = _cumulant_cross(p.theta_i / p.theta_j, p.mu_ji * (1.0 + p.alpha_ij), d)
+    h0, h1, h2 = _cumulant_cross(p.theta_j / p.theta_i, p.mu_ij * (1.0 + p.alpha_ij), d)
+    x1 = p.x_i
+    x2 = p.x_j
+    return CumulantCoefficients(
+        x1 * p.s_ii * f1 * a11 + x2 * f2 * e0,
+        x1 * p.s_ii * f1 * b11 + x2 * f2 * e1,
+        x2 * f2 * e2,
+        x2 * p.s_jj * f2 * a22 + x1 * f1 * h0,
+        x2 * p.s_jj * f2 * b22 + x1 * f1 * h1,
+        x1 * f1 * h2,
+    )
 
 
 @jitable
-def cumulants_from_coefficients(A1, B1, C1, A2, B2, C2):
+def cumulants_from_coefficients(k):
     r"""Solve :math:`A_1 + B_1c_1 + C_1c_2 = 0`, :math:`A_2 + B_2c_2 + C_2c_1 = 0`.
 
     .. math::
@@ -428,8 +479,8 @@ def cumulants_from_coefficients(A1, B1, C1, A2, B2, C2):
 
     Parameters
     ----------
-    A1, B1, C1, A2, B2, C2 : array_like
-        Coefficients (:func:`cumulant_equation_coefficients`), dimensionless.
+    k : CumulantCoefficients
+        Coefficients (:func:`cumulant_coefficients`), dimensionless.
 
     Returns
     -------
@@ -438,15 +489,15 @@ def cumulants_from_coefficients(A1, B1, C1, A2, B2, C2):
 
     Examples
     --------
-    >>> cumulants_from_coefficients(1.0, -2.0, 0.0, 1.0, -4.0, 0.0)
+    >>> cumulants_from_coefficients(CumulantCoefficients(1.0, -2.0, 0.0, 1.0, -4.0, 0.0))
     (0.5, 0.25, 8.0)
     """
-    det = B1 * B2 - C1 * C2
-    return (C1 * A2 - A1 * B2) / det, (C2 * A1 - A2 * B1) / det, det
+    det = k.B1 * k.B2 - k.C1 * k.C2
+    return (k.C1 * k.A2 - k.A1 * k.B2) / det, (k.C2 * k.A1 - k.A2 * k.B1) / det, det
 
 
 @jitable
-def cumulant_equation_coefficients(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12, d):
+def cumulant_equation_coefficients(m, gamma, d):
     r"""Coefficients of the linearized fourth-moment equations of the HCS.
 
     The fourth moment of each species decays like :math:`T^2`, so that
@@ -474,31 +525,33 @@ def cumulant_equation_coefficients(gamma, x1, mass_ratio, size_ratio, alpha11, a
 
     Parameters
     ----------
-    gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12 : array_like
-        See :func:`partial_cooling_rates`; all dimensionless.
+    m : Mixture
+        The mixture (:func:`~granmix.theory.parameters.mixture`).
+    gamma : array_like
+        Trial :math:`T_1/T_2`, dimensionless, > 0.
     d : int or float
         Spatial dimension.
 
     Returns
     -------
-    A1, B1, C1, A2, B2, C2 : ndarray
-        Dimensionless.
+    CumulantCoefficients
+
+    References
+    ----------
+    GMD06 Eq. (2.25) (one species, d = 3); ``docs/theory.md``, Sec. 2.
 
     Examples
     --------
-    >>> A1, B1, C1, A2, B2, C2 = cumulant_equation_coefficients(1.0, 0.5, 1.0, 1.0, 0.8, 0.8, 0.8, 3)
-    >>> bool(abs(-A1 / (B1 + C1) - one_component_cumulant(0.8, 3)) < 1e-14)
+    >>> from granmix.theory.parameters import mixture
+    >>> k = cumulant_equation_coefficients(mixture(1.0, 1.0, 0.5, 0.8, 0.8, 0.8, 3), 1.0, 3)
+    >>> bool(abs(-k.A1 / (k.B1 + k.C1) - one_component_cumulant(0.8, 3)) < 1e-14)
     True
     """
-    mu12, mu21 = mass_fractions(mass_ratio)
-    s11, s22 = size_factors(size_ratio, d)
-    g1, g2 = species_temperature_ratios(gamma, x1)
-    t1, t2 = theta_parameters(g1, g2, mu12, mu21)
-    return cumulant_coefficients_from_theta(t1, t2, x1, s11, s22, mu12, mu21, alpha11, alpha22, alpha12, d)
+    return cumulant_coefficients(hcs_pair(m, gamma, 0.0, 0.0), d)
 
 
 @jitable
-def cumulants_for_gamma(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12, d):
+def cumulants_for_gamma(m, gamma, d):
     r"""Solve the linear cumulant equations for :math:`c_1, c_2` at a given :math:`\gamma`.
 
     .. math::
@@ -510,8 +563,10 @@ def cumulants_for_gamma(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alp
 
     Parameters
     ----------
-    gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12 : array_like
-        Dimensionless; see :func:`partial_cooling_rates`.
+    m : Mixture
+        The mixture (:func:`~granmix.theory.parameters.mixture`).
+    gamma : array_like
+        Trial :math:`T_1/T_2`, dimensionless, > 0.
     d : int or float
         Spatial dimension.
 
@@ -522,12 +577,12 @@ def cumulants_for_gamma(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alp
 
     Examples
     --------
-    >>> c1, c2 = cumulants_for_gamma(1.0, 0.4, 1.0, 1.0, 0.8, 0.8, 0.8, 3)
+    >>> from granmix.theory.parameters import mixture
+    >>> c1, c2 = cumulants_for_gamma(mixture(1.0, 1.0, 0.4, 0.8, 0.8, 0.8, 3), 1.0, 3)
     >>> round(float(c1), 10), round(float(c2), 10)  # = one_component_cumulant(0.8, 3)
     (-0.0251544076, -0.0251544076)
     """
-    coeffs = cumulant_equation_coefficients(gamma, x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12, d)
-    c1, c2, _ = cumulants_from_coefficients(*coeffs)
+    c1, c2, _ = cumulants_from_coefficients(cumulant_equation_coefficients(m, gamma, d))
     return c1, c2
 
 
@@ -562,7 +617,7 @@ def one_component_cumulant(alpha, d):
     return 32.0 * (1.0 - alpha) * (1.0 - 2.0 * alpha * alpha) / q
 
 
-def quasielastic_temperature_ratio(x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12, d=3):
+def quasielastic_temperature_ratio(m):
     r"""Leading order of :math:`\gamma = T_1/T_2` as all :math:`\alpha_{ij} \to 1`.
 
     .. math::
@@ -578,25 +633,27 @@ def quasielastic_temperature_ratio(x1, mass_ratio, size_ratio, alpha11, alpha22,
 
     Parameters
     ----------
-    x1, mass_ratio, size_ratio, alpha11, alpha22, alpha12 : array_like
-        Dimensionless inputs (see :func:`partial_cooling_rates`).
-    d : int, optional
-        Spatial dimension, default 3.
+    m : Mixture
+        The mixture (:func:`~granmix.theory.parameters.mixture`); the dimension enters
+        through its size factors ``s11, s22``.
 
     Returns
     -------
     ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eq. (A3).
+
     Examples
     --------
-    >>> round(float(quasielastic_temperature_ratio(0.5, 1.0, 1.0, 0.99, 0.99, 0.99)), 12)
+    >>> from granmix.theory.parameters import mixture
+    >>> round(float(quasielastic_temperature_ratio(mixture(1.0, 1.0, 0.5, 0.99, 0.99, 0.99, 3))), 12)
     1.0
     """
-    mu12, mu21 = mass_fractions(np.asarray(mass_ratio, dtype=float))
-    s11, s22 = size_factors(np.asarray(size_ratio, dtype=float), d)
-    x2 = 1.0 - np.asarray(x1, dtype=float)
-    bracket = (mu12 * x1 - mu21 * x2) * (1.0 - alpha12) + (
-        s22 * x2 * np.sqrt(mu12) * (1.0 - alpha22) - s11 * x1 * np.sqrt(mu21) * (1.0 - alpha11)
+    mu12, mu21 = m.mu12, m.mu21
+    bracket = (mu12 * m.x1 - mu21 * m.x2) * (1.0 - m.alpha12) + (
+        m.s22 * m.x2 * np.sqrt(mu12) * (1.0 - m.alpha22) - m.s11 * m.x1 * np.sqrt(mu21) * (1.0 - m.alpha11)
     ) / np.sqrt(2.0)
     return 1.0 + bracket / (2.0 * mu12 * mu21)

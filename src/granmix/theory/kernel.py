@@ -44,13 +44,15 @@ from .collision import (
     viscosity_frequency_self,
 )
 from .hcs import (
-    cooling_rates_from_theta,
-    cumulant_coefficients_from_theta,
+    cooling_rates,
+    cumulant_coefficients,
     cumulants_from_coefficients,
+    hcs_pair,
     species_temperature_ratios,
     temperature_ratio_condition,
     theta_parameters,
 )
+from .parameters import species_pair, swapped, with_x1
 from .records import (
     CollisionFrequencies,
     Dimensional,
@@ -63,6 +65,7 @@ from .records import (
     Viscosity,
 )
 from .transport import (
+    SpeciesMatrix,
     coefficient_units,
     dufour_coefficient_reduced,
     heat_coefficient_star,
@@ -100,30 +103,23 @@ _NAN = math.nan
 
 
 @jitable
-def _prm(m, d):
-    return (m.mass_ratio, m.s11, m.s22, m.mu12, m.mu21, m.alpha11, m.alpha22, m.alpha12, d)
-
-
-@jitable
-def _hcs_values(gamma, x1, prm, cum):
-    """(zeta1, zeta2, gamma1, gamma2, c1, c2, cumulant det) at (possibly complex) gamma, x1."""
-    mu, s11, s22, mu12, mu21, a11, a22, a12, d = prm
-    g1, g2 = species_temperature_ratios(gamma, x1)
-    t1, t2 = theta_parameters(g1, g2, mu12, mu21)
-    zero = gamma * 0.0 + x1 * 0.0
+def _hcs_values(m, gamma, d, cum):
+    """(zeta1, zeta2, gamma1, gamma2, c1, c2, cumulant det) at a (possibly complex) gamma and
+    mixture ``m`` (whose x1 may be complex: :func:`~granmix.theory.parameters.with_x1`)."""
+    g1, g2 = species_temperature_ratios(gamma, m.x1)
+    t1, t2 = theta_parameters(g1, g2, m.mu12, m.mu21)
+    zero = gamma * 0.0 + m.x1 * 0.0
     c1 = zero
     c2 = zero
     det = zero + 1.0
     if cum:
-        c1, c2, det = cumulants_from_coefficients(
-            *cumulant_coefficients_from_theta(t1, t2, x1, s11, s22, mu12, mu21, a11, a22, a12, d)
-        )
-    z1, z2 = cooling_rates_from_theta(t1, t2, x1, s11, s22, mu12, mu21, a11, a22, a12, c1, c2, d)
+        c1, c2, det = cumulants_from_coefficients(cumulant_coefficients(species_pair(m, t1, t2, zero, zero), d))
+    z1, z2 = cooling_rates(species_pair(m, t1, t2, c1, c2), d)
     return z1, z2, g1, g2, c1, c2, det
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _residual(s, x1, prm, cum):
+def _residual(s, m, d, cum):
     """Sign-faithful residual of zeta1* = zeta2* at gamma = exp(s).
 
     Maxwellian states use the reduced condition (two square roots); with cumulants the
@@ -131,14 +127,13 @@ def _residual(s, x1, prm, cum):
     """
     gamma = math.exp(s)
     if not cum:
-        mu, s11, s22, mu12, mu21, a11, a22, a12, d = prm
-        return temperature_ratio_condition(gamma, x1, s11, s22, mu12, mu21, a11, a22, a12)
-    z1, z2, _, _, _, _, _ = _hcs_values(gamma, x1, prm, True)
+        return temperature_ratio_condition(m, gamma)
+    z1, z2, _, _, _, _, _ = _hcs_values(m, gamma, d, True)
     return z1 - z2
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _brent(xa, xb, fa, fb, x1, prm, cum):
+def _brent(xa, xb, fa, fb, m, d, cum):
     """Brent's method (as scipy.optimize.brentq) for _residual on the bracket [xa, xb]."""
     xtol = 1e-14
     rtol = 4.0 * 2.220446049250313e-16
@@ -192,18 +187,18 @@ def _brent(xa, xb, fa, fb, x1, prm, cum):
             xcur += delta
         else:
             xcur -= delta
-        fcur = _residual(xcur, x1, prm, cum)
+        fcur = _residual(xcur, m, d, cum)
     return xcur, False
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _solve_log_gamma(s0, step, x1, prm, cum):
+def _solve_log_gamma(s0, step, m, d, cum):
     """Bracket the root of zeta1* = zeta2* in s = ln(gamma) around s0, then Brent.
 
     zeta1* - zeta2* -> -inf as gamma -> 0 and +inf as gamma -> inf, so the outward
     search (doubling steps) always terminates for physical inputs.
     """
-    f0 = _residual(s0, x1, prm, cum)
+    f0 = _residual(s0, m, d, cum)
     if f0 == 0.0:
         return s0, True
     direction = -1.0 if f0 > 0.0 else 1.0
@@ -212,13 +207,13 @@ def _solve_log_gamma(s0, step, x1, prm, cum):
     h = step
     for _ in range(60):
         b = a + direction * h
-        fb = _residual(b, x1, prm, cum)
+        fb = _residual(b, m, d, cum)
         if not math.isfinite(fb):
             return math.nan, False
         if (fb < 0.0) != (fa < 0.0) or fb == 0.0:
             if b < a:
-                return _brent(b, a, fb, fa, x1, prm, cum)
-            return _brent(a, b, fa, fb, x1, prm, cum)
+                return _brent(b, a, fb, fa, m, d, cum)
+            return _brent(a, b, fa, fb, m, d, cum)
         a = b
         fa = fb
         h *= 2.0
@@ -241,10 +236,9 @@ def hcs_state(m, gamma, d, hcs_order, equipartition):
     :math:`d\gamma/dx_1 = 0`.  ``hcs_order`` 0: Maxwellian HCS, 1: cumulants to first order.
     """
     cum = hcs_order >= 1
-    prm = _prm(m, d)
     x1 = m.x1
     x2 = m.x2
-    bx = _hcs_values(gamma, complex(x1, _H), prm, cum)  # partial derivatives along x1
+    bx = _hcs_values(with_x1(m, complex(x1, _H)), gamma, d, cum)  # partial derivatives along x1
     z1 = bx[0].real
     z2 = bx[1].real
     if equipartition:
@@ -256,7 +250,7 @@ def hcs_state(m, gamma, d, hcs_order, equipartition):
         dc1 = bx[4].imag / _H
         dc2 = bx[5].imag / _H
     else:
-        bg = _hcs_values(complex(gamma, _H), x1, prm, cum)  # partial derivatives along gamma
+        bg = _hcs_values(m, complex(gamma, _H), d, cum)  # partial derivatives along gamma
         dgamma = -(bx[0].imag - bx[1].imag) / (bg[0].imag - bg[1].imag)
         zeta = z1
         dzeta = (bx[0].imag + dgamma * bg[0].imag) / _H
@@ -279,15 +273,14 @@ def hcs_stage(m, d, hcs_order, equipartition):
     ``distribution_negative``.
     """
     status = 0
-    prm = _prm(m, d)
     cum = hcs_order >= 1
     elastic = m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0
     if equipartition or elastic:
         gamma = 1.0
     else:
-        s, ok = _solve_log_gamma(0.0, 0.25, m.x1, prm, False)
+        s, ok = _solve_log_gamma(0.0, 0.25, m, d, False)
         if ok and cum:
-            s, ok = _solve_log_gamma(s, 0.02, m.x1, prm, True)
+            s, ok = _solve_log_gamma(s, 0.02, m, d, True)
         if not ok or not math.isfinite(s):
             return HCSState(_NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN, _NAN), \
                 st.GAMMA_UNSOLVED
@@ -307,28 +300,20 @@ def hcs_stage(m, d, hcs_order, equipartition):
 @stage
 def collision_stage(m, h, d):
     """Stage 2 (GMD06 scheme): the reduced collision frequencies, :class:`CollisionFrequencies`."""
-    x1 = m.x1
-    x2 = m.x2
-    mu12 = m.mu12
-    mu21 = m.mu21
-    a11 = m.alpha11
-    a22 = m.alpha22
-    a12 = m.alpha12
-    c1 = h.c1
-    c2 = h.c2
-    t1, t2 = theta_parameters(h.gamma1, h.gamma2, mu12, mu21)
+    p = hcs_pair(m, h.gamma, h.c1, h.c2)
+    q = swapped(p)
     return CollisionFrequencies(
-        mass_collision_frequency(x1, mu12, mu21, a12, t1, t2, c1, c2, d),
-        heat_frequency_self(x1, x2, m.s11, t1, t2, a11, a12, mu21, c1, c2, d),
-        heat_frequency_cross(x2, mu12, mu21, a12, t1, t2, c1, d),
-        heat_frequency_cross(x1, mu21, mu12, a12, t2, t1, c2, d),
-        heat_frequency_self(x2, x1, m.s22, t2, t1, a22, a12, mu12, c2, c1, d),
-        heat_mass_coupling(x1, x2, m.s11, mu12, mu21, a11, a12, t1, t2, c1, c2, d),
-        heat_mass_coupling(x2, x1, m.s22, mu21, mu12, a22, a12, t2, t1, c2, c1, d),
-        viscosity_frequency_self(x1, x2, m.s11, t1, t2, a11, a12, mu21, c1, c2, d),
-        viscosity_frequency_cross(x2, mu12, mu21, a12, t1, t2, c1, d),
-        viscosity_frequency_cross(x1, mu21, mu12, a12, t2, t1, c2, d),
-        viscosity_frequency_self(x2, x1, m.s22, t2, t1, a22, a12, mu12, c2, c1, d),
+        mass_collision_frequency(p, d),
+        heat_frequency_self(p, d),
+        heat_frequency_cross(p, d),
+        heat_frequency_cross(q, d),
+        heat_frequency_self(q, d),
+        heat_mass_coupling(p, d),
+        heat_mass_coupling(q, d),
+        viscosity_frequency_self(p, d),
+        viscosity_frequency_cross(p, d),
+        viscosity_frequency_cross(q, d),
+        viscosity_frequency_self(q, d),
     )
 
 
@@ -351,29 +336,16 @@ def mass_flux_stage(m, h, col):
 def heat_flux_stage(m, h, col, mf, d):
     """Stage 4 (GMD06 scheme): second-Sonine heat flux, ``(HeatFlux, status)``; flags
     ``heat_singular``."""
-    x1 = m.x1
-    x2 = m.x2
-    g1 = h.gamma1
-    g2 = h.gamma2
-    c1 = h.c1
-    c2 = h.c2
     zeta = h.zeta
-    dx1g1sq_c1 = g1 * g1 * c1 + x1 * (2.0 * g1 * h.dgamma1 * c1 + g1 * g1 * h.dc1)
-    dx2g2sq_c2 = -g2 * g2 * c2 + x2 * (2.0 * g2 * h.dgamma2 * c2 + g2 * g2 * h.dc2)
-    y1, y2, y3, y4, y5, y6 = heat_flux_sources(x1, g1, g2, zeta, col.tau12, col.tau21, mf.D_star, mf.Dp_star,
-                                               mf.Dprime_star, h.dgamma1, h.dgamma2, c1, c2, dx1g1sq_c1,
-                                               dx2g2sq_c2)
-    dd1, dd2, l1, l2, la1, la2, delta_a, delta_b = heat_flux_solve(col.nu11, col.nu12, col.nu21, col.nu22, zeta,
-                                                                   h.dzeta, y1, y2, y3, y4, y5, y6)
+    y = heat_flux_sources(m, h, mf, col.tau12, col.tau21)
+    x = heat_flux_solve(SpeciesMatrix(col.nu11, col.nu12, col.nu21, col.nu22), zeta, h.dzeta, y)
     status = 0
-    if delta_a <= 0.0 or delta_b <= 0.0 or (col.nu11 - 1.5 * zeta) <= 0.0 or (col.nu22 - 1.5 * zeta) <= 0.0:
+    if x.delta_a <= 0.0 or x.delta_b <= 0.0 or (col.nu11 - 1.5 * zeta) <= 0.0 or (col.nu22 - 1.5 * zeta) <= 0.0:
         status |= st.HEAT_SINGULAR
-    mu12 = m.mu12
-    mu21 = m.mu21
-    return HeatFlux(y1, y2, y3, y4, y5, y6, dd1, dd2, l1, l2, la1, la2, delta_a, delta_b,
-                    heat_flux_combination(x1, g1, g2, mu12, mu21, dd1, dd2, mf.D_star, d),
-                    heat_flux_combination(x1, g1, g2, mu12, mu21, l1, l2, mf.Dp_star, d),
-                    heat_flux_combination(x1, g1, g2, mu12, mu21, la1, la2, mf.Dprime_star, d)), status
+    return HeatFlux(y.y1, y.y2, y.y3, y.y4, y.y5, y.y6, x.d1, x.d2, x.l1, x.l2, x.lam1, x.lam2, x.delta_a, x.delta_b,
+                    heat_flux_combination(m, h, x.d1, x.d2, mf.D_star, d),
+                    heat_flux_combination(m, h, x.l1, x.l2, mf.Dp_star, d),
+                    heat_flux_combination(m, h, x.lam1, x.lam2, mf.Dprime_star, d)), status
 
 
 @stage
@@ -387,7 +359,7 @@ def viscosity_stage(m, h, col):
     status = 0
     if den <= 0.0 or (lam11 - 0.5 * zeta) <= 0.0 or (lam22 - 0.5 * zeta) <= 0.0:
         status |= st.VISCOSITY_SINGULAR
-    eta = shear_viscosity_reduced(m.x1, h.gamma1, h.gamma2, zeta, lam11, col.lam12, col.lam21, lam22)
+    eta = shear_viscosity_reduced(m, h, SpeciesMatrix(lam11, col.lam12, col.lam21, lam22))
     return Viscosity(eta, den), status
 
 
@@ -452,7 +424,7 @@ def reduced_stage(m, h, t, d):
 def dimensional_stage(m, u, t, r, d):
     """Dimensional coefficients, :class:`Dimensional`: unit factor times reduced coefficient
     (:func:`granmix.theory.transport.coefficient_units`)."""
-    f = coefficient_units(m.mass_ratio, m.size_ratio, m.x1, u.m2, u.sigma2, u.n, u.T, d)
+    f = coefficient_units(m, u, d)
     return Dimensional(f.D * t.D_star, f.Dp * t.Dp_star, f.Dp * t.Dprime_star, f.Dpp * t.Dpp_k, f.L * t.L_k,
                        f.lam * t.lambda_k, f.eta * t.eta_k, f.lam * r.kappa_k, f.L * r.Lp_k,
                        f.lam * r.kappa_bar_k)

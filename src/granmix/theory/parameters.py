@@ -26,6 +26,10 @@ from .._jit import jitable
 __all__ = [
     "Mixture",
     "mixture",
+    "with_x1",
+    "Pair",
+    "species_pair",
+    "swapped",
     "mass_fractions",
     "size_factors",
     "dimension_prefactor",
@@ -233,3 +237,96 @@ def mixture(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, d):
     mu12, mu21 = mass_fractions(mass_ratio)
     s11, s22 = size_factors(size_ratio, d)
     return Mixture(mass_ratio, size_ratio, x1, 1.0 - x1, mu12, mu21, s11, s22, alpha11, alpha22, alpha12)
+
+
+@jitable
+def with_x1(m, x1):
+    r"""The :class:`Mixture` ``m`` at another mole fraction ``x1`` (real or complex).
+
+    Used for complex-step derivatives along :math:`x_1`.
+
+    Examples
+    --------
+    >>> with_x1(mixture(4.0, 1.0, 0.2, 0.9, 0.9, 0.9, 3), 0.5).x2
+    0.5
+    """
+    return Mixture(m.mass_ratio, m.size_ratio, x1, 1.0 - x1, m.mu12, m.mu21, m.s11, m.s22, m.alpha11, m.alpha22,
+                   m.alpha12)
+
+
+class Pair(NamedTuple):
+    r"""An ordered pair of species :math:`(i, j)` at a homogeneous cooling state.
+
+    Every collision integral of species :math:`i` with partner :math:`j` takes one record, so
+    that the arguments are named once and cannot be swapped by accident; the pair
+    :math:`(j, i)` is :func:`swapped`.  All fields are dimensionless.
+    """
+
+    x_i: float
+    """Mole fraction of species :math:`i`."""
+    x_j: float
+    """Mole fraction of the partner :math:`j`."""
+    s_ii: float
+    r""":math:`(\sigma_i/\sigma_{12})^{d-1}`."""
+    s_jj: float
+    r""":math:`(\sigma_j/\sigma_{12})^{d-1}`."""
+    mu_ij: float
+    r""":math:`\mu_{ij} = m_i/(m_i+m_j)`."""
+    mu_ji: float
+    r""":math:`\mu_{ji} = m_j/(m_i+m_j)`."""
+    alpha_ii: float
+    """Restitution coefficient of :math:`i`-:math:`i` collisions."""
+    alpha_jj: float
+    """Restitution coefficient of :math:`j`-:math:`j` collisions."""
+    alpha_ij: float
+    """Restitution coefficient of :math:`i`-:math:`j` collisions."""
+    theta_i: float
+    r""":math:`\theta_i = m_iv_0^2/(2T_i)`."""
+    theta_j: float
+    r""":math:`\theta_j = m_jv_0^2/(2T_j)`."""
+    c_i: float
+    """Fourth cumulant of species :math:`i` (0 for a Maxwellian)."""
+    c_j: float
+    """Fourth cumulant of species :math:`j`."""
+
+
+@jitable
+def species_pair(m, theta1, theta2, c1, c2):
+    r"""The ordered pair :math:`(1, 2)` of the mixture ``m`` at :math:`\theta_1, \theta_2, c_1, c_2`.
+
+    Parameters
+    ----------
+    m : Mixture
+        The mixture (:func:`mixture`).
+    theta1, theta2 : array_like
+        :math:`\theta_i = m_iv_0^2/(2T_i)`, dimensionless
+        (:func:`granmix.theory.hcs.theta_parameters`).
+    c1, c2 : array_like
+        Fourth cumulants, dimensionless.
+
+    Returns
+    -------
+    Pair
+        Species 1 as :math:`i`, species 2 as :math:`j`; :func:`swapped` gives :math:`(2, 1)`.
+
+    Examples
+    --------
+    >>> p = species_pair(mixture(4.0, 1.0, 0.2, 0.8, 0.9, 0.7, 3), 2.0, 3.0, 0.0, 0.0)
+    >>> p.x_i, p.alpha_ii, p.alpha_ij, swapped(p).alpha_ii, swapped(p).theta_i
+    (0.2, 0.8, 0.7, 0.9, 3.0)
+    """
+    return Pair(m.x1, m.x2, m.s11, m.s22, m.mu12, m.mu21, m.alpha11, m.alpha22, m.alpha12, theta1, theta2, c1, c2)
+
+
+@jitable
+def swapped(p):
+    r"""The pair with the roles of :math:`i` and :math:`j` exchanged.
+
+    Examples
+    --------
+    >>> p = species_pair(mixture(4.0, 1.0, 0.2, 0.8, 0.9, 0.7, 3), 2.0, 3.0, 0.1, -0.2)
+    >>> swapped(swapped(p)) == p
+    True
+    """
+    return Pair(p.x_j, p.x_i, p.s_jj, p.s_ii, p.mu_ji, p.mu_ij, p.alpha_jj, p.alpha_ii, p.alpha_ij, p.theta_j,
+                p.theta_i, p.c_j, p.c_i)

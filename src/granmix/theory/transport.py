@@ -29,6 +29,9 @@ __all__ = [
     "pressure_diffusion_reduced",
     "thermal_diffusion_reduced",
     "mutual_diffusion_reduced",
+    "SpeciesMatrix",
+    "HeatSources",
+    "HeatSonine",
     "heat_flux_matrix",
     "heat_flux_solve",
     "heat_flux_sources",
@@ -152,7 +155,42 @@ def mutual_diffusion_reduced(dx1gamma1, dzeta, zeta, nu, dp_star):
 # --- heat flux ---------------------------------------------------------------------------
 
 
-def heat_flux_matrix(nu11, nu12, nu21, nu22, zeta, dzeta):
+class SpeciesMatrix(NamedTuple):
+    r"""A 2x2 matrix over the species, e.g. the collision frequencies :math:`\nu_{ij}` or
+    :math:`\lambda_{ij}` (dimensionless)."""
+
+    m11: float
+    m12: float
+    m21: float
+    m22: float
+
+
+class HeatSources(NamedTuple):
+    """Right-hand side :math:`Y` of the heat-flux system (:func:`heat_flux_sources`)."""
+
+    y1: float
+    y2: float
+    y3: float
+    y4: float
+    y5: float
+    y6: float
+
+
+class HeatSonine(NamedTuple):
+    r"""Solution of the heat-flux system (:func:`heat_flux_solve`): the species Sonine
+    coefficients :math:`d_i'', \ell_i, \lambda_i` and the block determinants."""
+
+    d1: float
+    d2: float
+    l1: float
+    l2: float
+    lam1: float
+    lam2: float
+    delta_a: float
+    delta_b: float
+
+
+def heat_flux_matrix(nu, zeta, dzeta):
     r"""The :math:`6\times6` matrix :math:`\Lambda` of the heat-flux Sonine coefficients.
 
     Unknowns :math:`X = (d_1'', d_2'', \ell_1, \ell_2, \lambda_1, \lambda_2)`, equations
@@ -177,8 +215,10 @@ def heat_flux_matrix(nu11, nu12, nu21, nu22, zeta, dzeta):
 
     Parameters
     ----------
-    nu11, nu12, nu21, nu22 : array_like
-        Heat-flux collision frequencies, dimensionless.
+    nu : SpeciesMatrix
+        Heat-flux collision frequencies :math:`\nu_{ij}`, dimensionless
+        (:func:`~granmix.theory.collision.heat_frequency_self`,
+        :func:`~granmix.theory.collision.heat_frequency_cross`).
     zeta, dzeta : array_like
         :math:`\zeta^*` and :math:`\partial\zeta^*/\partial x_1`, dimensionless.
 
@@ -187,13 +227,17 @@ def heat_flux_matrix(nu11, nu12, nu21, nu22, zeta, dzeta):
     ndarray, shape ``(..., 6, 6)``
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eqs. (A3), (A5)–(A7).
+
     Examples
     --------
-    >>> heat_flux_matrix(1.0, 0.1, 0.2, 2.0, 0.0, 0.0)[2:4, 2:4]
+    >>> heat_flux_matrix(SpeciesMatrix(1.0, 0.1, 0.2, 2.0), 0.0, 0.0)[2:4, 2:4]
     array([[1. , 0.1],
            [0.2, 2. ]])
     """
-    args = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (nu11, nu12, nu21, nu22, zeta, dzeta)))
+    args = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (*nu, zeta, dzeta)))
     nu11, nu12, nu21, nu22, zeta, dzeta = args
     m = np.zeros(nu11.shape + (6, 6))
     for blk, shift in ((0, 1.5), (2, 2.5), (4, 1.0)):
@@ -208,7 +252,7 @@ def heat_flux_matrix(nu11, nu12, nu21, nu22, zeta, dzeta):
 
 
 @jitable
-def heat_flux_solve(nu11, nu12, nu21, nu22, zeta, dzeta, y1, y2, y3, y4, y5, y6):
+def heat_flux_solve(nu, zeta, dzeta, y):
     r"""Solve :math:`\Lambda X = Y` (see :func:`heat_flux_matrix`) by block elimination.
 
     Adding the :math:`\nabla p` and :math:`\nabla T` rows shows that
@@ -230,47 +274,54 @@ def heat_flux_solve(nu11, nu12, nu21, nu22, zeta, dzeta, y1, y2, y3, y4, y5, y6)
 
     Parameters
     ----------
-    nu11, nu12, nu21, nu22, zeta, dzeta : array_like
-        As in :func:`heat_flux_matrix`, dimensionless.
-    y1, y2, y3, y4, y5, y6 : array_like
+    nu : SpeciesMatrix
+        Heat-flux collision frequencies :math:`\nu_{ij}`, dimensionless.
+    zeta, dzeta : array_like
+        :math:`\zeta^*` and :math:`\partial\zeta^*/\partial x_1`, dimensionless.
+    y : HeatSources
         Right-hand side (:func:`heat_flux_sources`), dimensionless.
 
     Returns
     -------
-    d1, d2, l1, l2, lam1, lam2, delta_a, delta_b : ndarray
+    HeatSonine
         The Sonine coefficients and the two determinants, dimensionless.
+
+    References
+    ----------
+    GMD06 Eqs. (A5)–(A9), (A18)–(A21).
 
     Examples
     --------
-    >>> out = heat_flux_solve(1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, -1.0)
+    >>> out = heat_flux_solve(SpeciesMatrix(1.0, 0.0, 0.0, 1.0), 0.0, 0.0, HeatSources(0.0, 0.0, 0.0, 0.0, -1.0, -1.0))
     >>> [float(v) for v in out]
     [0.0, 0.0, 0.0, 0.0, -1.0, -1.0, 1.0, 1.0]
     """
-    a11 = nu11 - 1.5 * zeta
-    a22 = nu22 - 1.5 * zeta
-    b11 = nu11 - 2.0 * zeta
-    b22 = nu22 - 2.0 * zeta
+    nu12 = nu.m12
+    nu21 = nu.m21
+    a11 = nu.m11 - 1.5 * zeta
+    a22 = nu.m22 - 1.5 * zeta
+    b11 = nu.m11 - 2.0 * zeta
+    b22 = nu.m22 - 2.0 * zeta
     off = nu12 * nu21
     delta_a = a11 * a22 - off
     delta_b = b11 * b22 - off
-    r1 = y3 + y5
-    r2 = y4 + y6
+    r1 = y.y3 + y.y5
+    r2 = y.y4 + y.y6
     s1 = (b22 * r1 - nu12 * r2) / delta_b
     s2 = (b11 * r2 - nu21 * r1) / delta_b
-    r1 = y3 + zeta * s1
-    r2 = y4 + zeta * s2
+    r1 = y.y3 + zeta * s1
+    r2 = y.y4 + zeta * s2
     l1 = (a22 * r1 - nu12 * r2) / delta_a
     l2 = (a11 * r2 - nu21 * r1) / delta_a
-    r1 = y1 + dzeta * s1
-    r2 = y2 + dzeta * s2
+    r1 = y.y1 + dzeta * s1
+    r2 = y.y2 + dzeta * s2
     d1 = (a22 * r1 - nu12 * r2) / delta_a
     d2 = (a11 * r2 - nu21 * r1) / delta_a
-    return d1, d2, l1, l2, s1 - l1, s2 - l2, delta_a, delta_b
+    return HeatSonine(d1, d2, l1, l2, s1 - l1, s2 - l2, delta_a, delta_b)
 
 
 @jitable
-def heat_flux_sources(x1, gamma1, gamma2, zeta, tau12, tau21, d_star, dp_star, dpr_star,
-                      dgamma1, dgamma2, c1, c2, dx1g1sq_c1, dx2g2sq_c2):
+def heat_flux_sources(m, h, mf, tau12, tau21):
     r"""Right-hand side :math:`Y` of the heat-flux system (GMD06 Eqs. (A5)–(A9), generalized).
 
     With :math:`k_1 = \tau_{12} - \zeta^*/(x_1\gamma_1^2)` and
@@ -291,42 +342,60 @@ def heat_flux_sources(x1, gamma1, gamma2, zeta, tau12, tau21, d_star, dp_star, d
 
     Parameters
     ----------
-    x1, gamma1, gamma2, zeta, tau12, tau21, d_star, dp_star, dpr_star : array_like
-        Mole fraction, temperature ratios, :math:`\zeta^*`, coupling frequencies and the
-        reduced mass-flux coefficients, all dimensionless.
-    dgamma1, dgamma2 : array_like
-        :math:`\partial\gamma_i/\partial x_1`, dimensionless.
-    c1, c2 : array_like
-        Fourth cumulants, dimensionless.
-    dx1g1sq_c1, dx2g2sq_c2 : array_like
-        :math:`\partial(x_i\gamma_i^2c_i)/\partial x_1`, dimensionless.
+    m : Mixture
+        The mixture; uses ``x1, x2``.
+    h : HCSState
+        Temperature ratios, :math:`\zeta^*`, cumulants and their :math:`x_1`-derivatives
+        (:class:`~granmix.theory.records.HCSState`), dimensionless.
+    mf : MassFlux
+        :math:`D^*, D_p^*, D'^*` (:class:`~granmix.theory.records.MassFlux`), dimensionless.
+    tau12, tau21 : array_like
+        Heat-mass coupling frequencies (:func:`~granmix.theory.collision.heat_mass_coupling`),
+        dimensionless.
 
     Returns
     -------
-    Y1, Y2, Y3, Y4, Y5, Y6 : ndarray
+    HeatSources
         Dimensionless.
+
+    References
+    ----------
+    GMD06 Eqs. (A5)–(A9); ``docs/theory.md``, Sec. 5.
 
     Examples
     --------
     Elastic, equal species: only the temperature-gradient sources remain.
 
-    >>> heat_flux_sources(0.5, 1.0, 1.0, 0.0, 0.0, 0.0, 0.75, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    >>> from granmix.theory.parameters import mixture
+    >>> from granmix.theory.records import HCSState, MassFlux
+    >>> h = HCSState(1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    >>> tuple(heat_flux_sources(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), h, MassFlux(4 / 3, 0.75, 0.0, 0.0),
+    ...                         0.0, 0.0))
     (0.0, -0.0, 0.0, -0.0, -1.0, -1.0)
     """
-    x2 = 1.0 - x1
-    k1 = tau12 - zeta / (x1 * gamma1 * gamma1)
-    k2 = tau21 - zeta / (x2 * gamma2 * gamma2)
-    y1 = d_star * k1 - dgamma1 / (gamma1 * gamma1) - dx1g1sq_c1 / (2.0 * x1 * gamma1**3)
-    y2 = -d_star * k2 - dgamma2 / (gamma2 * gamma2) - dx2g2sq_c2 / (2.0 * x2 * gamma2**3)
-    y3 = -c1 / (2.0 * gamma1) + dp_star * k1
-    y4 = -c2 / (2.0 * gamma2) - dp_star * k2
-    y5 = -(1.0 + 0.5 * c1) / gamma1 + dpr_star * k1
-    y6 = -(1.0 + 0.5 * c2) / gamma2 - dpr_star * k2
-    return y1, y2, y3, y4, y5, y6
+    x1 = m.x1
+    x2 = m.x2
+    g1 = h.gamma1
+    g2 = h.gamma2
+    c1 = h.c1
+    c2 = h.c2
+    zeta = h.zeta
+    dx1g1sq_c1 = g1 * g1 * c1 + x1 * (2.0 * g1 * h.dgamma1 * c1 + g1 * g1 * h.dc1)  # d(x1 gamma1^2 c1)/dx1
+    dx2g2sq_c2 = -g2 * g2 * c2 + x2 * (2.0 * g2 * h.dgamma2 * c2 + g2 * g2 * h.dc2)  # d(x2 gamma2^2 c2)/dx1
+    k1 = tau12 - zeta / (x1 * g1 * g1)
+    k2 = tau21 - zeta / (x2 * g2 * g2)
+    return HeatSources(
+        mf.D_star * k1 - h.dgamma1 / (g1 * g1) - dx1g1sq_c1 / (2.0 * x1 * g1**3),
+        -mf.D_star * k2 - h.dgamma2 / (g2 * g2) - dx2g2sq_c2 / (2.0 * x2 * g2**3),
+        -c1 / (2.0 * g1) + mf.Dp_star * k1,
+        -c2 / (2.0 * g2) - mf.Dp_star * k2,
+        -(1.0 + 0.5 * c1) / g1 + mf.Dprime_star * k1,
+        -(1.0 + 0.5 * c2) / g2 - mf.Dprime_star * k2,
+    )
 
 
 @jitable
-def heat_flux_combination(x1, gamma1, gamma2, mu12, mu21, s1, s2, mass_coefficient, d):
+def heat_flux_combination(m, h, s1, s2, mass_coefficient, d):
     r"""Reduced heat-flux coefficient from the species Sonine coefficients.
 
     GMD06 Eqs. (2.12)–(2.14), with :math:`5/2 \to (d+2)/2`:
@@ -344,8 +413,10 @@ def heat_flux_combination(x1, gamma1, gamma2, mu12, mu21, s1, s2, mass_coefficie
 
     Parameters
     ----------
-    x1, gamma1, gamma2, mu12, mu21 : array_like
-        Dimensionless state quantities.
+    m : Mixture
+        The mixture; uses ``x1, x2, mu12, mu21``.
+    h : HCSState
+        The HCS; uses ``gamma1, gamma2``.
     s1, s2 : array_like
         Species Sonine coefficients, dimensionless.
     mass_coefficient : array_like
@@ -358,14 +429,22 @@ def heat_flux_combination(x1, gamma1, gamma2, mu12, mu21, s1, s2, mass_coefficie
     ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eqs. (2.12)–(2.14).
+
     Examples
     --------
-    >>> heat_flux_combination(0.5, 1.0, 1.0, 0.5, 0.5, -1.0, -1.0, 0.0, 3)
+    >>> from granmix.theory.parameters import mixture
+    >>> from granmix.theory.records import HCSState
+    >>> h = HCSState(1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    >>> heat_flux_combination(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), h, -1.0, -1.0, 0.0, 3)
     5.0
     """
-    x2 = 1.0 - x1
+    g1 = h.gamma1
+    g2 = h.gamma2
     return -0.5 * (d + 2.0) * (
-        x1 * gamma1**3 / mu12 * s1 + x2 * gamma2**3 / mu21 * s2 - (gamma1 / mu12 - gamma2 / mu21) * mass_coefficient
+        m.x1 * g1**3 / m.mu12 * s1 + m.x2 * g2**3 / m.mu21 * s2 - (g1 / m.mu12 - g2 / m.mu21) * mass_coefficient
     )
 
 
@@ -373,7 +452,7 @@ def heat_flux_combination(x1, gamma1, gamma2, mu12, mu21, s1, s2, mass_coefficie
 
 
 @jitable
-def shear_viscosity_reduced(x1, gamma1, gamma2, zeta, lam11, lam12, lam21, lam22):
+def shear_viscosity_reduced(m, h, lam):
     r"""Reduced shear viscosity :math:`\eta\nu_0/(nT)` (GMD06 Eqs. (A22.1)–(A24)).
 
     .. math::
@@ -387,28 +466,42 @@ def shear_viscosity_reduced(x1, gamma1, gamma2, zeta, lam11, lam12, lam21, lam22
 
     Parameters
     ----------
-    x1, gamma1, gamma2, zeta : array_like
-        Dimensionless.
-    lam11, lam12, lam21, lam22 : array_like
-        Viscosity collision frequencies, dimensionless.
+    m : Mixture
+        The mixture; uses ``x1, x2``.
+    h : HCSState
+        The HCS; uses ``gamma1, gamma2, zeta``.
+    lam : SpeciesMatrix
+        Viscosity collision frequencies :math:`\lambda_{ij}`, dimensionless.
 
     Returns
     -------
     ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eqs. (A22.1)–(A24).
+
     Examples
     --------
     Elastic hard spheres, :math:`\lambda_{11}+\lambda_{12} = 8/5`: :math:`5/8`.
 
-    >>> shear_viscosity_reduced(0.5, 1.0, 1.0, 0.0, 28 / 15, -4 / 15, -4 / 15, 28 / 15)
+    >>> from granmix.theory.parameters import mixture
+    >>> from granmix.theory.records import HCSState
+    >>> h = HCSState(1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    >>> shear_viscosity_reduced(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), h,
+    ...                         SpeciesMatrix(28 / 15, -4 / 15, -4 / 15, 28 / 15))
     0.625
     """
-    x2 = 1.0 - x1
-    den = gamma1 * gamma2 * (zeta * zeta - 2.0 * zeta * (lam11 + lam22) + 4.0 * (lam11 * lam22 - lam12 * lam21))
-    eta1 = (2.0 * gamma2 * (2.0 * lam22 - zeta) - 4.0 * gamma1 * lam12) / den
-    eta2 = (2.0 * gamma1 * (2.0 * lam11 - zeta) - 4.0 * gamma2 * lam21) / den
-    return x1 * gamma1 * gamma1 * eta1 + x2 * gamma2 * gamma2 * eta2
+    g1 = h.gamma1
+    g2 = h.gamma2
+    zeta = h.zeta
+    lam11 = lam.m11
+    lam22 = lam.m22
+    den = g1 * g2 * (zeta * zeta - 2.0 * zeta * (lam11 + lam22) + 4.0 * (lam11 * lam22 - lam.m12 * lam.m21))
+    eta1 = (2.0 * g2 * (2.0 * lam22 - zeta) - 4.0 * g1 * lam.m12) / den
+    eta2 = (2.0 * g1 * (2.0 * lam11 - zeta) - 4.0 * g2 * lam.m21) / den
+    return m.x1 * g1 * g1 * eta1 + m.x2 * g2 * g2 * eta2
 
 
 # --- derived coefficients, in reduced form (no units involved) ----------------------------
@@ -609,7 +702,7 @@ def _per_cross_section(x, sigma, d):
 
 
 @jitable
-def coefficient_units(mass_ratio, size_ratio, x1, m2, sigma2, n, T, d):
+def coefficient_units(m, u, d):
     r"""Units of the reduced coefficients in the unit system of :math:`m_2, \sigma_2, n, T`.
 
     .. math::
@@ -625,10 +718,11 @@ def coefficient_units(mass_ratio, size_ratio, x1, m2, sigma2, n, T, d):
 
     Parameters
     ----------
-    mass_ratio, size_ratio, x1 : array_like
-        Dimensionless state.
-    m2, sigma2, n, T : array_like
-        Mass, diameter of species 2, number density, temperature (:math:`k_B = 1`).
+    m : Mixture
+        The mixture; uses ``mass_ratio, size_ratio, x1``.
+    u : Units
+        Mass and diameter of species 2, number density, temperature (:math:`k_B = 1`)
+        (:class:`granmix.inputs.Units`).
     d : int or float
         Spatial dimension.
 
@@ -636,14 +730,25 @@ def coefficient_units(mass_ratio, size_ratio, x1, m2, sigma2, n, T, d):
     -------
     CoefficientUnits
 
+    References
+    ----------
+    GMD06 Eqs. (2.8), (2.12)–(2.14), (A22).
+
     Examples
     --------
-    >>> u = coefficient_units(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 1.0, 3)
-    >>> bool(abs(u.eta - 1 / (2 * np.sqrt(np.pi))) < 1e-15)   # nT/nu0, nu0 = 2 sqrt(pi)
+    >>> from granmix.inputs import Units
+    >>> from granmix.theory.parameters import mixture
+    >>> f = coefficient_units(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), Units(1.0, 1.0, 1.0, 1.0), 3)
+    >>> bool(abs(f.eta - 1 / (2 * np.sqrt(np.pi))) < 1e-15)   # nT/nu0, nu0 = 2 sqrt(pi)
     True
     """
+    mass_ratio = m.mass_ratio
+    x1 = m.x1
+    m2 = u.m2
+    n = u.n
+    T = u.T
     v0 = thermal_speed(mass_ratio, m2, T)
-    sig = sigma12(size_ratio, sigma2)
+    sig = sigma12(m.size_ratio, u.sigma2)
     # w = T/(sqrt(pi) v0) = n T sigma12^(d-1)/nu0, written without T/v0 (finite whenever w is)
     w = np.sqrt(T) * np.sqrt(m2) / (1.7724538509055159 * np.sqrt(2.0 * (1.0 + mass_ratio) / mass_ratio))
     mbar = (x1 * mass_ratio + 1.0 - x1) * m2
