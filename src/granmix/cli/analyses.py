@@ -3,7 +3,8 @@ r"""Analysis commands of the ``granmix`` CLI: ``figures``, ``modes`` and ``onsag
 :func:`register` is called by :mod:`granmix.cli` once its ``app`` exists.  The commands
 only format what :func:`granmix.evaluate`, :mod:`granmix.analyses.stability`,
 :mod:`granmix.analyses.onsager` and :mod:`granmix.figures` compute.  Input errors are reported
-as one line on stderr with exit code 2 (``granmix.cli.InputError``).
+as one line on stderr with exit code 2 (:class:`granmix.cli.state.InputError`); the shared
+state options come from :mod:`granmix.cli.state`.
 """
 
 from __future__ import annotations
@@ -15,6 +16,8 @@ from typing import List, Optional
 
 import numpy as np
 import typer
+
+from .state import with_state_options
 
 __all__ = ["register", "ONSAGER_MEANINGS"]
 
@@ -63,7 +66,7 @@ def figures_command(
 ):
     """Draw GMD06 Figs. 1-10 (images, CSV of the plotted data, JSON of the conditions)."""
     from .. import figures
-    from . import _fail
+    from .state import fail as _fail
 
     formats = [f.lower().lstrip(".") for f in (fmt or ["png", "pdf"])]
     ok = figures.supported_formats()
@@ -90,7 +93,7 @@ def modes_command(
     """Hydrodynamic modes s(k) of the HCS (GMD06 Sec. V), critical wave numbers, stable box."""
     from ..analyses import stability
     from ..inputs import mean_free_path, sigma12
-    from . import _fail
+    from .state import fail as _fail
 
     inputs, dimension = state.inputs, state.dimension
     try:
@@ -225,7 +228,6 @@ def onsager_command(
 def register(app: typer.Typer) -> None:
     """Add the ``figures``, ``modes`` and ``onsager`` commands to ``app``."""
     app.command("figures")(figures_command)
-    from . import with_state_options
 
     app.command("modes")(with_state_options(modes_command))
     app.command("onsager")(with_state_options(onsager_command))
