@@ -145,3 +145,19 @@ def test_reduced_outputs_do_not_depend_on_the_unit_system(units, cumulants):
     else:
         assert np.all(np.isinf(ext["eta"].values))
         assert np.all(ext["status"].values & granmix.status.NONFINITE)  # honest: D, eta overflow
+
+
+def test_cli_reduced_outputs_do_not_depend_on_the_unit_system(capsys):
+    """Issue 11: `--n 1e300 --sigma2 1e-200` gives the reduced outputs of unit values."""
+    import json
+
+    from granmix.cli import main
+
+    base = ["coefficients", "--mass-ratio", "4", "--size-ratio", "1", "--x1", "0.2", "--alpha", "0.9", "--json"]
+    assert main(base) == 0
+    one = json.loads(capsys.readouterr().out)["outputs"]
+    assert main(base + ["--n", "1e300", "--sigma2", "1e-200"]) == 0
+    ext = json.loads(capsys.readouterr().out)["outputs"]
+    for name in REDUCED:
+        assert ext[name] == one[name], name
+        assert one[name] is not None, name

@@ -13,9 +13,10 @@ the compiled batch driver) → ``analyses`` (``onsager``, ``stability``) → ``a
 """
 
 from . import models, status
-from .api import INPUT_NAMES, OUTPUT_NAMES, evaluate
+from .api import INPUT_NAMES, OUTPUT_NAMES, evaluate, fluxes, onsager_coefficients
+from .inputs import State
 from .models import MODELS, Approximation
 
-__all__ = ["evaluate", "Approximation", "MODELS", "models", "INPUT_NAMES", "OUTPUT_NAMES", "status",
-           "__version__"]
+__all__ = ["evaluate", "fluxes", "onsager_coefficients", "State", "Approximation", "MODELS", "models",
+           "INPUT_NAMES", "OUTPUT_NAMES", "status", "__version__"]
 __version__ = "0.1.0"

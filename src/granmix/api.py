@@ -13,11 +13,12 @@ import xarray as xr
 
 from . import inputs
 from . import status as st
-from .inputs import INPUT_SPECS
+from .inputs import INPUT_SPECS, State
 from .models import Approximation
 from . import kernel as _kernel
 
-__all__ = ["evaluate", "onsager_coefficients", "Approximation", "OUTPUT_NAMES", "INPUT_NAMES", "OUTPUT_META"]
+__all__ = ["evaluate", "fluxes", "onsager_coefficients", "State", "Approximation", "OUTPUT_NAMES", "INPUT_NAMES",
+           "OUTPUT_META"]
 
 INPUT_NAMES = inputs.INPUT_NAMES
 OUTPUT_NAMES = ("status",) + _kernel.OUTPUTS
@@ -169,3 +170,116 @@ def onsager_coefficients(result) -> xr.Dataset:
     values = {k: np.asarray(result["input_" + k]) for k in INPUT_NAMES}
     swapped = evaluate(**inputs.relabelled(values), model=Approximation.from_attrs(result.attrs))
     return phenomenological_coefficients(result, swapped)
+
+
+def _vector(name, value, d):
+    """A gradient as a float array whose last axis is the d vector components (0 if None)."""
+    if value is None:
+        return np.zeros(d)
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim == 0 or arr.shape[-1] != d:
+        raise ValueError(f"invalid {name} of shape {arr.shape}: the last axis must hold the {d} components (d = {d})")
+    return arr
+
+
+def _tensor(name, value, d):
+    if value is None:
+        return np.zeros((d, d))
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim < 2 or arr.shape[-2:] != (d, d):
+        raise ValueError(f"invalid {name} of shape {arr.shape}: the last two axes must be {d} x {d} (d = {d})")
+    return arr
+
+
+def fluxes(state, grad_x1=None, grad_p=None, grad_T=None, grad_u=None, *, model=None, errors: str = "flag",
+           **options) -> xr.Dataset:
+    r"""Navier–Stokes fluxes of the mixture for given gradients (GMD06 (2.1)–(2.3), (2.15)).
+
+    .. math::
+
+        \mathbf{j}_1 &= -\frac{m_1m_2n}{\rho}D\nabla x_1 - \frac{\rho}{p}D_p\nabla p
+                       - \frac{\rho}{T}D'\nabla T = -\mathbf{j}_2,\\
+        \mathbf{q} &= -T^2D''\nabla x_1 - L\nabla p - \lambda\nabla T,\qquad
+        \mathbf{J}_q = \mathbf{q} - \frac{d+2}{2}T\Big(\frac{\mathbf{j}_1}{m_1}
+                       + \frac{\mathbf{j}_2}{m_2}\Big),\\
+        P_{k\ell} &= p\delta_{k\ell} - \eta\Big(\partial_\ell u_k + \partial_k u_\ell
+                     - \frac{2}{d}\delta_{k\ell}\nabla\cdot\mathbf{u}\Big).
+
+    Parameters
+    ----------
+    state : State, mapping or xarray.Dataset
+        A :class:`granmix.inputs.State` (or a mapping of its fields), evaluated here with
+        ``model``/``options`` under the error policy ``errors``; or the result of
+        :func:`evaluate` (then no approximation option may be given: its model is used).
+    grad_x1, grad_p, grad_T : array_like, optional
+        :math:`\nabla x_1` (units 1/length), :math:`\nabla p` (pressure/length),
+        :math:`\nabla T` (temperature/length) in the units of the state; the last axis holds
+        the :math:`d` Cartesian components, leading axes broadcast against the state.
+        Default 0.
+    grad_u : array_like, optional
+        Velocity gradient ``grad_u[..., k, l]`` :math:`= \partial u_k/\partial x_\ell`
+        (1/time), last two axes :math:`d \times d`.  Default 0.
+    model, errors, **options
+        As in :func:`evaluate`.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``j1``, ``j2`` (mass fluxes, mass/(length^(d-1) time)), ``q`` (heat flux), ``J_q``
+        (heat flow), with the vector dimension ``component``; ``P`` (pressure tensor,
+        dimensions ``component, component_2``); ``p``; ``status``; attrs of the evaluation
+        (model).
+
+    References
+    ----------
+    GMD06 Eqs. (2.1)–(2.3), (2.15)–(2.17).
+
+    Examples
+    --------
+    >>> f = fluxes(State(4.0, 1.0, 0.2, alpha=0.9), grad_T=[0.0, 0.0, 1e-3])
+    >>> [round(float(v), 12) for v in f["j1"] + f["j2"]]
+    [0.0, 0.0, 0.0]
+    >>> bool(float(f["q"][2]) < 0)     # heat flows down the temperature gradient
+    True
+    """
+    if isinstance(state, xr.Dataset):
+        if model is not None or options:
+            raise ValueError("give the approximation either through the evaluated state or as options, not both")
+        r = state
+    else:
+        s = state if isinstance(state, inputs.State) else inputs.State(**dict(state))
+        r = evaluate(**s.arguments(), model=model, errors=errors, **options)
+    d = int(r.attrs["dimension"])
+    gx, gp, gT = (_vector(k, v, d) for k, v in (("grad_x1", grad_x1), ("grad_p", grad_p), ("grad_T", grad_T)))
+    gu = _tensor("grad_u", grad_u, d)
+    c = {k: np.asarray(r[k])[..., None] for k in ("D", "Dp", "Dprime", "Dpp", "L", "lambda", "eta")}
+    i = {k: np.asarray(r["input_" + k])[..., None] for k in INPUT_NAMES}
+    m2, n, T = i["m2"], i["n"], i["T"]
+    m1 = i["mass_ratio"] * m2
+    rho = n * (i["x1"] * m1 + (1.0 - i["x1"]) * m2)
+    p = n * T
+    j1 = -(m1 * m2 * n / rho) * c["D"] * gx - (rho / p) * c["Dp"] * gp - (rho / T) * c["Dprime"] * gT
+    j2 = -j1
+    q = -T * T * c["Dpp"] * gx - c["L"] * gp - c["lambda"] * gT
+    J_q = q - 0.5 * (d + 2.0) * T * (j1 / m1 + j2 / m2)
+    eye = np.eye(d)
+    strain = gu + np.swapaxes(gu, -1, -2) - 2.0 / d * np.trace(gu, axis1=-2, axis2=-1)[..., None, None] * eye
+    P = p[..., None] * eye - c["eta"][..., None] * strain
+    lead = np.broadcast_shapes(j1.shape, J_q.shape)[:-1]
+    state_dims = tuple(r["D"].dims)
+    dims = state_dims if lead == np.shape(r["D"]) else tuple(f"dim_{k}" for k in range(len(lead)))
+    vec = dims + ("component",)
+    shape = lead + (d,)
+    data = {
+        "j1": (vec, np.broadcast_to(j1, shape), {"long_name": "mass flux of species 1", "reference": "GMD06 (2.1)"}),
+        "j2": (vec, np.broadcast_to(j2, shape), {"long_name": "mass flux of species 2 (= -j1)"}),
+        "q": (vec, np.broadcast_to(q, shape), {"long_name": "heat flux", "reference": "GMD06 (2.2)"}),
+        "J_q": (vec, np.broadcast_to(J_q, shape), {"long_name": "heat flow q - (d+2)/2 T sum_i j_i/m_i",
+                                                   "reference": "GMD06 (2.15)"}),
+        "P": (vec + ("component_2",), np.broadcast_to(P, lead + (d, d)),
+              {"long_name": "pressure tensor", "reference": "GMD06 (2.3)"}),
+        "p": (dims, np.broadcast_to(p[..., 0], lead), {"long_name": "hydrostatic pressure n T"}),
+        "status": (dims, np.broadcast_to(np.asarray(r["status"]), lead), r["status"].attrs),
+    }
+    coords = r.coords if dims == state_dims else None
+    return xr.Dataset(data, coords=coords, attrs=dict(r.attrs))

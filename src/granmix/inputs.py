@@ -47,6 +47,7 @@ __all__ = [
     "InputSpec",
     "INPUT_SPECS",
     "Units",
+    "State",
     "ERROR_POLICIES",
     "SUPPORTED_DIMENSIONS",
     "NU0_DEFINITION",
@@ -262,11 +263,11 @@ def check_dimension(value) -> int:
     >>> check_dimension(3.0)
     Traceback (most recent call last):
     ...
-    ValueError: invalid dimension=3.0: must be 2 (disks) or 3 (spheres)
+    ValueError: invalid dimension=3.0: must be 2 or 3 (disks or spheres)
     """
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)) \
             or int(value) not in SUPPORTED_DIMENSIONS:
-        raise ValueError(f"invalid dimension={_display(value)!r}: must be 2 (disks) or 3 (spheres)")
+        raise ValueError(f"invalid dimension={_display(value)!r}: must be 2 or 3 (disks or spheres)")
     return int(value)
 
 
@@ -627,3 +628,51 @@ def mean_free_path(n, sigma12, d):
     True
     """
     return 1.0 / (1.7724538509055159 * areal_density(n, sigma12, d))
+
+
+# ----------------------------------------------------------------------------------------
+# a state, as a value
+# ----------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class State:
+    """A state of the mixture: the arguments of :func:`granmix.evaluate` as one value.
+
+    Fields may be numbers or arrays (they broadcast); either ``alpha`` or all three of
+    ``alpha11, alpha22, alpha12`` (:func:`resolve_restitution`).  Validation happens when the
+    state is evaluated (:func:`granmix.evaluate`, :func:`granmix.fluxes`), under the error policy
+    chosen there: ``granmix.evaluate(**state.arguments())``.
+
+    Examples
+    --------
+    >>> s = State(mass_ratio=4.0, size_ratio=1.0, x1=0.2, alpha=0.9)
+    >>> s.inputs()["alpha12"], s.inputs()["T"]
+    (0.9, 1.0)
+    """
+
+    mass_ratio: object
+    size_ratio: object
+    x1: object
+    alpha11: object = None
+    alpha22: object = None
+    alpha12: object = None
+    alpha: object = None
+    m2: object = 1.0
+    sigma2: object = 1.0
+    n: object = 1.0
+    T: object = 1.0
+
+    def inputs(self) -> dict:
+        """The ten inputs of :data:`INPUT_NAMES` (restitution rule applied; not validated)."""
+        alphas, _ = resolve_restitution(self.alpha, self.alpha11, self.alpha22, self.alpha12)
+        return dict(mass_ratio=self.mass_ratio, size_ratio=self.size_ratio, x1=self.x1, **alphas, m2=self.m2,
+                    sigma2=self.sigma2, n=self.n, T=self.T)
+
+    def arguments(self) -> dict:
+        """The keyword arguments of :func:`granmix.evaluate` for this state, as given
+        (``alpha`` or ``alpha11, alpha22, alpha12``): ``granmix.evaluate(**s.arguments())``."""
+        alpha_kw = ({"alpha": self.alpha} if self.alpha is not None else
+                    dict(alpha11=self.alpha11, alpha22=self.alpha22, alpha12=self.alpha12))
+        return dict(mass_ratio=self.mass_ratio, size_ratio=self.size_ratio, x1=self.x1, **alpha_kw, m2=self.m2,
+                    sigma2=self.sigma2, n=self.n, T=self.T)
