@@ -19,18 +19,24 @@ def _stderr(res):
         return res.output
 
 
+STATE = ["--mass-ratio", "1", "--size-ratio", "1", "--x1", "0.5"]
+
+
 @pytest.mark.parametrize("args,name", [
-    (["--alpha", "1.5"], "alpha"),
-    (["--alpha", "0"], "alpha"),
-    (["--alpha12", "2"], "alpha12"),
-    (["--x1", "1.2"], "x1"),
-    (["--mass-ratio", "-4"], "mass_ratio"),
-    (["--size-ratio", "0"], "size_ratio"),
-    (["--dimension", "4"], "dimension"),
-    (["--particles", "3"], "particles"),
+    (["--alpha", "1.5"], "invalid alpha=1.5: must be a finite number in (0, 1]"),
+    (["--alpha", "0"], "invalid alpha=0.0"),
+    (["--alpha11", "1", "--alpha22", "1", "--alpha12", "2"], "invalid alpha12=2.0"),
+    (["--alpha", "1", "--alpha12", "0.5"], "give either --alpha or --alpha11/--alpha22/--alpha12, not both"),
+    (["--alpha12", "0.5"], "missing restitution coefficient(s): --alpha11, --alpha22"),
+    (["--alpha", "1", "--x1", "1.2"], "invalid x1=1.2: must be a finite number in (0, 1)"),
+    (["--alpha", "1", "--mass-ratio", "-4"], "invalid mass_ratio=-4.0"),
+    (["--alpha", "1", "--size-ratio", "0"], "invalid size_ratio=0.0"),
+    (["--alpha", "1", "--dimension", "4"], "dimension"),
+    (["--alpha", "1", "--particles", "3"], "particles"),
 ])
 def test_bad_input_exit_code_2(args, name):
-    res = runner.invoke(app, ["hcs", *args, *SMALL[2:]])
+    """The rules and messages of granmix.inputs (those of ``granmix coefficients``)."""
+    res = runner.invoke(app, ["hcs", *STATE, *args, *SMALL[2:]])
     assert res.exit_code == 2
     err = _stderr(res).strip()
     assert len(err.splitlines()) == 1
@@ -38,8 +44,18 @@ def test_bad_input_exit_code_2(args, name):
     assert "Traceback" not in res.output
 
 
+@pytest.mark.parametrize("missing", ["--mass-ratio", "--size-ratio", "--x1"])
+def test_state_options_are_required_as_for_coefficients(missing):
+    """Issue 11: ``dsmc hcs`` defaulted to mu = 1, x1 = 0.5, alpha = 1; like ``coefficients``
+    it now requires the state."""
+    args = [a for i, a in enumerate(STATE) if a != missing and (i == 0 or STATE[i - 1] != missing)]
+    res = runner.invoke(app, ["hcs", *args, "--alpha", "0.9", *SMALL[2:]])
+    assert res.exit_code == 2
+    assert missing in _stderr(res) + res.output
+
+
 def test_hcs_json_output():
-    res = runner.invoke(app, ["hcs", "--mass-ratio", "4", "--x1", "0.2", "--alpha", "0.9",
+    res = runner.invoke(app, ["hcs", "--mass-ratio", "4", "--size-ratio", "1", "--x1", "0.2", "--alpha", "0.9",
                               "--json", *SMALL])
     assert res.exit_code == 0, res.output
     payload = json.loads(res.stdout)
@@ -49,7 +65,7 @@ def test_hcs_json_output():
 
 
 def test_hcs_table_output():
-    res = runner.invoke(app, ["hcs", "--alpha", "0.8", "--dimension", "2", *SMALL])
+    res = runner.invoke(app, ["hcs", *STATE, "--alpha", "0.8", "--dimension", "2", *SMALL])
     assert res.exit_code == 0, res.output
     assert "gamma" in res.stdout and "zeta_star" in res.stdout
 

@@ -14,7 +14,8 @@ Units: m2 = sigma2 = n = 1 (T = 1 for dimensional transport coefficients);
 nu0 = sqrt(pi) n sigma12^(d-1) v0, v0 = sqrt(2T(m1+m2)/(m1 m2)).  See docs/dsmc.md.
 
 This package imports nothing from ``granmix`` outside ``granmix.dsmc`` at import
-time (the theory, ``granmix.evaluate``, is imported lazily by the validation CLI).
+time but the input layer ``granmix.inputs`` (the theory, ``granmix.evaluate``, is imported
+lazily by the validation CLI).
 """
 
 from ._params import MixtureParams, validate_mixture

@@ -1,5 +1,8 @@
 """Parameter validation and derived mechanical quantities for the DSMC validator.
 
+Validation and reduction scales are those of :mod:`granmix.inputs` (one input layer for
+the API, the command line and the DSMC).
+
 Units used throughout ``granmix.dsmc``: m2 = 1, sigma2 = 1, total number density
 n = 1 (in the tracer mode the *bath* density n2 = 1) and, for the dimensional
 transport coefficients, T = 1.  Species 1 has m1 = mass_ratio, sigma1 = size_ratio.
@@ -7,35 +10,24 @@ transport coefficients, T = 1.  Species 1 has m1 = mass_ratio, sigma1 = size_rat
 
 from __future__ import annotations
 
-import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from ..inputs import check_dimension as inputs_check_dimension
+from ..inputs import reference_frequency, sigma12, thermal_speed, validate_scalar
+
 __all__ = ["MixtureParams", "validate_mixture", "collision_frequency_unit"]
 
 
-def _check_real(name: str, value, lo: float, hi: float, lo_open: bool, hi_open: bool,
-                rng_txt: str) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number in {rng_txt}, got {value!r}") from None
-    if not math.isfinite(v):
-        raise ValueError(f"{name} must be a real number in {rng_txt}, got {value!r}")
-    ok_lo = v > lo if lo_open else v >= lo
-    ok_hi = v < hi if hi_open else v <= hi
-    if not (ok_lo and ok_hi):
-        raise ValueError(f"{name} must be in {rng_txt}, got {value!r}")
-    return v
-
-
 def check_alpha(name: str, value) -> float:
-    return _check_real(name, value, 0.0, 1.0, True, False, "(0, 1]")
+    """A restitution coefficient in (0, 1] (validation of :mod:`granmix.inputs`)."""
+    return validate_scalar(name, value, spec_name="alpha")
 
 
 def check_positive(name: str, value) -> float:
-    return _check_real(name, value, 0.0, math.inf, True, True, "(0, inf)")
+    """A finite positive number (validation of :mod:`granmix.inputs`)."""
+    return validate_scalar(name, value, spec_name="mass_ratio")
 
 
 def check_int(name: str, value, lo: int, hi: int | None = None) -> int:
@@ -52,9 +44,10 @@ def check_int(name: str, value, lo: int, hi: int | None = None) -> int:
 
 
 def check_dimension(value) -> int:
-    if isinstance(value, bool) or value not in (2, 3):
-        raise ValueError(f"dimension must be 2 or 3, got {value!r}")
-    return int(value)
+    """2 or 3 (:func:`granmix.inputs.check_dimension`; integral floats accepted here)."""
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
+    return inputs_check_dimension(value)
 
 
 @dataclass(frozen=True)
@@ -88,11 +81,11 @@ class MixtureParams:
 
     @property
     def sigma12(self) -> float:
-        return 0.5 * (self.size_ratio + 1.0)
+        return float(sigma12(self.size_ratio, 1.0))
 
     def v0(self, T: float = 1.0) -> float:
-        """Thermal speed v0 = sqrt(2 T (m1 + m2) / (m1 m2))."""
-        return math.sqrt(2.0 * T * (self.m1 + self.m2) / (self.m1 * self.m2))
+        """Thermal speed v0 = sqrt(2 T (m1 + m2) / (m1 m2)) (:func:`granmix.inputs.thermal_speed`)."""
+        return float(thermal_speed(self.mass_ratio, 1.0, T))
 
     def nu0(self, T: float = 1.0, n: float = 1.0) -> float:
         """Collision-frequency unit nu0 = sqrt(pi) n sigma12^(d-1) v0 (all d)."""
@@ -103,23 +96,23 @@ class MixtureParams:
 
 
 def collision_frequency_unit(n: float, sigma12: float, d: int, v0: float) -> float:
-    return math.sqrt(math.pi) * n * sigma12 ** (d - 1) * v0
+    """nu0 = sqrt(pi) n sigma12^(d-1) v0 (:func:`granmix.inputs.reference_frequency`)."""
+    return float(reference_frequency(n, sigma12, v0, d))
 
 
-def validate_mixture(mass_ratio=1.0, size_ratio=1.0, x1=0.5, alpha11=1.0, alpha22=1.0,
-                     alpha12=1.0, dimension=3, *, tracer: bool = False) -> MixtureParams:
+def validate_mixture(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, dimension=3, *,
+                     tracer: bool = False) -> MixtureParams:
     """Validate the physical parameters; raise ``ValueError`` naming the parameter.
 
+    The rules, ranges and messages are those of :mod:`granmix.inputs` (the API and the
+    command line): every mixture parameter is required, as in :func:`granmix.evaluate`.
     In the tracer mode (x1 -> 0, ``tracer=True``) ``x1`` is ignored and stored as 0.
     """
-    mr = check_positive("mass_ratio", mass_ratio)
-    sr = check_positive("size_ratio", size_ratio)
-    if tracer:
-        xx = 0.0
-    else:
-        xx = _check_real("x1", x1, 0.0, 1.0, True, True, "(0, 1)")
-    a11 = check_alpha("alpha11", alpha11)
-    a22 = check_alpha("alpha22", alpha22)
-    a12 = check_alpha("alpha12", alpha12)
+    mr = validate_scalar("mass_ratio", mass_ratio)
+    sr = validate_scalar("size_ratio", size_ratio)
+    xx = 0.0 if tracer else validate_scalar("x1", x1)
+    a11 = validate_scalar("alpha11", alpha11)
+    a22 = validate_scalar("alpha22", alpha22)
+    a12 = validate_scalar("alpha12", alpha12)
     d = check_dimension(dimension)
     return MixtureParams(mr, sr, xx, a11, a22, a12, d)

@@ -85,12 +85,12 @@ def _theory(**kw):
 
 def _check_common(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, dimension,
                   particles, runs, seed):
-    from ._params import check_alpha, check_int, validate_mixture
+    from ..inputs import resolve_restitution, validate_scalar
+    from ._params import check_int, validate_mixture
 
-    check_alpha("alpha", alpha)
-    a11 = alpha if alpha11 is None else alpha11
-    a22 = alpha if alpha22 is None else alpha22
-    a12 = alpha if alpha12 is None else alpha12
+    # the rules of granmix.inputs: --alpha or all three of --alpha11/--alpha22/--alpha12
+    alphas, names = resolve_restitution(alpha, alpha11, alpha22, alpha12, option_prefix="--")
+    a11, a22, a12 = (validate_scalar(names[k], alphas[k], spec_name=k) for k in ("alpha11", "alpha22", "alpha12"))
     p = validate_mixture(mass_ratio, size_ratio, x1, a11, a22, a12, dimension)
     check_int("particles", particles, 4)
     check_int("runs", runs, 1)
@@ -104,13 +104,13 @@ def _check_common(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, 
 
 @app.command("hcs")
 def hcs(
-    mass_ratio: Annotated[float, typer.Option("--mass-ratio", help="m1/m2 in (0, inf)")] = 1.0,
-    size_ratio: Annotated[float, typer.Option("--size-ratio", help="sigma1/sigma2 in (0, inf)")] = 1.0,
-    x1: Annotated[float, typer.Option("--x1", help="mole fraction of species 1 in (0, 1)")] = 0.5,
-    alpha: Annotated[float, typer.Option("--alpha", help="common restitution coefficient in (0, 1]")] = 1.0,
-    alpha11: Annotated[Optional[float], typer.Option("--alpha11", help="override alpha11")] = None,
-    alpha22: Annotated[Optional[float], typer.Option("--alpha22", help="override alpha22")] = None,
-    alpha12: Annotated[Optional[float], typer.Option("--alpha12", help="override alpha12")] = None,
+    mass_ratio: Annotated[float, typer.Option("--mass-ratio", help="m1/m2 in (0, inf)")],
+    size_ratio: Annotated[float, typer.Option("--size-ratio", help="sigma1/sigma2 in (0, inf)")],
+    x1: Annotated[float, typer.Option("--x1", help="mole fraction of species 1 in (0, 1)")],
+    alpha: Annotated[Optional[float], typer.Option("--alpha", help="common restitution coefficient in (0, 1]")] = None,
+    alpha11: Annotated[Optional[float], typer.Option("--alpha11", help="restitution 1-1 (with --alpha22, --alpha12)")] = None,
+    alpha22: Annotated[Optional[float], typer.Option("--alpha22", help="restitution 2-2")] = None,
+    alpha12: Annotated[Optional[float], typer.Option("--alpha12", help="restitution 1-2")] = None,
     dimension: Annotated[int, typer.Option("--dimension", help="2 (disks) or 3 (spheres)")] = 3,
     particles: Annotated[int, typer.Option("--particles", help="particles per run")] = 20000,
     runs: Annotated[int, typer.Option("--runs", help="independent runs (parallel)")] = 4,
