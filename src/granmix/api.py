@@ -130,8 +130,7 @@ def evaluate(
     npts = columns[0].shape[0]
     out = np.empty((npts, len(_kernel.OUTPUTS)), dtype=float)
     code = np.empty(npts, dtype=np.int64)
-    _kernel.evaluate_batch(columns, np.ascontiguousarray(batch.valid).reshape(-1), *approx.kernel_args(),
-                           *_kernel.solver_arrays(approx), out, code)
+    _kernel.run_batch(approx, columns, np.ascontiguousarray(batch.valid).reshape(-1), out, code)
 
     data_vars = {}
     code_arr = code.reshape(shape)

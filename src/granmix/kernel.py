@@ -30,11 +30,14 @@ from numba.extending import overload
 from . import status as st
 from .analyses.kernel import Analyses, analyses_stage
 from .inputs import INPUT_NAMES, Units
-from .theory.kernel import dimensional_stage, gmd06_transport, hcs_stage, reduced_stage, transport_stage
+from ._jit import stage
+from .theory.kernel import (dimensional_stage, gmd06_hcs_stage, gmd06_transport, hcs_flags, hcs_stage,
+                            reduced_stage, transport_stage)
 from .theory.parameters import mixture
 from .theory.records import Dimensional, HCSState, Reduced, Transport
 
-__all__ = ["INPUTS", "OUTPUTS", "OUTPUT_TABLE", "OUTPUT_META", "evaluate_batch", "solver_arrays", "stages"]
+__all__ = ["INPUTS", "OUTPUTS", "OUTPUT_TABLE", "OUTPUT_META", "evaluate_batch", "evaluate_batch_gmd06",
+           "run_batch", "solver_arrays", "stages"]
 
 INPUTS = INPUT_NAMES
 """Input columns of the kernel, in order."""
@@ -134,27 +137,54 @@ def _fill_overload(out, hcs, transport, reduced, dimensional, analyses):
 _JIT = dict(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
 
 
-@numba.njit(**_JIT)
-def _point(inp, d, sonine, hcs_order, closure, equip, cf, ws, out):
-    """Evaluate one state point: chain the stages, fill ``out``, return the status bitmask."""
-    m = mixture(inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], d)
-    u = Units(inp[6], inp[7], inp[8], inp[9])
-    h, status = hcs_stage(m, d, hcs_order, closure, equip)
-    if status & st.GAMMA_UNSOLVED:
-        for k in range(_N_OUT):
-            out[k] = math.nan
-        return status
-    t, s_tr = transport_stage(m, h, d, sonine, hcs_order, closure, cf, ws)
+@stage
+def _finish(m, u, h, t, status, d, out):
+    """The derived stages after the transport record; fill ``out``; return the status."""
     red, s_red = reduced_stage(m, h, t, d)
     dim = dimensional_stage(m, u, t, red, d)
     an, s_an = analyses_stage(m, h, t, red, d)
-    status |= s_tr | s_red | s_an
+    status |= s_red | s_an
     _fill(out, h, t, red, dim, an)
     for k in range(_N_OUT):
         if not math.isfinite(out[k]):
             status |= st.NONFINITE
             break
     return status
+
+
+@stage
+def _unsolved(out, status):
+    for k in range(_N_OUT):
+        out[k] = math.nan
+    return status
+
+
+@numba.njit(**_JIT)
+def _point(inp, d, sonine, hcs_order, closure, equip, cf, ws, out):
+    """Evaluate one state point (any approximation): chain the stages, fill ``out``, return
+    the status bitmask."""
+    m = mixture(inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], d)
+    u = Units(inp[6], inp[7], inp[8], inp[9])
+    h, status = hcs_stage(m, d, hcs_order, closure, equip)
+    if status & st.GAMMA_UNSOLVED:
+        return _unsolved(out, status)
+    t, s_tr = transport_stage(m, h, d, sonine, hcs_order, closure, cf, ws)
+    return _finish(m, u, h, t, status | s_tr, d, out)
+
+
+@numba.njit(**_JIT)
+def _point_gmd06(inp, d, hcs_order, equip, out):
+    """:func:`_point` for the GMD06 scheme with GMD06's HCS (the default): the same stages
+    without the Sonine solver, compiled separately so that the default path does not pay for
+    compiling the general solver."""
+    m = mixture(inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], d)
+    u = Units(inp[6], inp[7], inp[8], inp[9])
+    h, status = gmd06_hcs_stage(m, d, hcs_order, equip)
+    if status & st.GAMMA_UNSOLVED:
+        return _unsolved(out, status)
+    status |= hcs_flags(h, d, hcs_order)
+    _, t, s_tr = gmd06_transport(m, h, d)
+    return _finish(m, u, h, t, status | s_tr, d, out)
 
 
 @numba.njit(**_JIT)
@@ -176,7 +206,7 @@ def _stages_point(inp, d, sonine, hcs_order, closure, equip, cf, ws):
 
 @numba.njit(**_JIT)
 def evaluate_batch(columns, valid, d, sonine, hcs_order, closure, equip, cf, ws, out, status):
-    """Evaluate every point whose ``valid`` flag is set.
+    """Evaluate every point whose ``valid`` flag is set (any approximation).
 
     ``columns`` is a tuple of the 10 input arrays (1-D, length N, in the order of
     :data:`INPUTS`); ``out`` has shape (N, len(OUTPUTS)); ``d, sonine, hcs_order, closure,
@@ -193,6 +223,31 @@ def evaluate_batch(columns, valid, d, sonine, hcs_order, closure, equip, cf, ws,
         for k in range(10):
             inp[k] = columns[k][i]
         status[i] = _point(inp, d, sonine, hcs_order, closure, equip, cf, ws, out[i])
+
+
+@numba.njit(**_JIT)
+def evaluate_batch_gmd06(columns, valid, d, hcs_order, equip, out, status):
+    """:func:`evaluate_batch` for the GMD06 scheme with GMD06's HCS (``hcs_order`` 0 or 1)."""
+    inp = np.empty(10)
+    for i in range(valid.shape[0]):
+        if not valid[i]:
+            for k in range(_N_OUT):
+                out[i, k] = math.nan
+            status[i] = st.INVALID_INPUT
+            continue
+        for k in range(10):
+            inp[k] = columns[k][i]
+        status[i] = _point_gmd06(inp, d, hcs_order, equip, out[i])
+
+
+def run_batch(approx, columns, valid, out, status):
+    """Evaluate a batch in the approximation ``approx`` with the right compiled kernel
+    (:func:`evaluate_batch_gmd06` for the default GMD06 model, else :func:`evaluate_batch`)."""
+    d, sonine, hcs_order, closure, equip = approx.kernel_args()
+    if not approx.uses_sonine_solver:
+        evaluate_batch_gmd06(columns, valid, d, hcs_order, equip, out, status)
+    else:
+        evaluate_batch(columns, valid, d, sonine, hcs_order, closure, equip, *solver_arrays(approx), out, status)
 
 
 def solver_arrays(approx):

@@ -62,10 +62,17 @@ def _state_parameters():
         P("dimension", P.KEYWORD_ONLY, annotation=Optional[int],
           default=typer.Option(None, "--dimension", "-d", help="3 (spheres, default) or 2 (disks)")),
         P("hcs_order", P.KEYWORD_ONLY, annotation=Optional[int],
-          default=typer.Option(None, "--hcs-order", help="HCS: 1 = cumulants c_i (default), 0 = Maxwellian")),
+          default=typer.Option(None, "--hcs-order",
+                               help="HCS: 1 = cumulants c_i (default), 0 = Maxwellian, K = 2..4: Sonine "
+                                    "coefficients a_2..a_(K+1)")),
+        P("hcs_closure", P.KEYWORD_ONLY, annotation=Optional[str],
+          default=typer.Option(None, "--hcs-closure", metavar="NAME",
+                               help="closure of the HCS moment equations: linear, quadratic, full "
+                                    "(default: linear for --hcs-order <= 1, else full)")),
         P("sonine_order", P.KEYWORD_ONLY, annotation=Optional[int],
-          default=typer.Option(None, "--sonine-order",
-                               help="Chapman-Enskog truncation (default: the GMD06 scheme)")),
+          default=typer.Option(None, "--sonine-order", metavar="N",
+                               help="Chapman-Enskog truncation: N = 1..40 Sonine polynomials per species for "
+                                    "every flux (default: the GMD06 scheme)")),
         P("cumulants", P.KEYWORD_ONLY, annotation=Optional[bool],
           default=typer.Option(None, "--cumulants/--no-cumulants",
                                help="alias of --hcs-order 1/0 (include the HCS cumulants c_i)")),
@@ -92,7 +99,8 @@ class State:
     def approximation(self) -> dict:
         m = self.model
         return {"model": m.name, "dimension": m.dimension, "sonine_order": m.attrs()["sonine_order"],
-                "hcs_order": m.hcs_order, "cumulants": m.cumulants, "equipartition": m.equipartition}
+                "hcs_order": m.hcs_order, "hcs_closure": m.hcs_closure, "cumulants": m.cumulants,
+                "equipartition": m.equipartition}
 
     def payload(self, result, **fields) -> dict:
         """JSON header of a command's output: inputs, approximation, status; then ``fields``."""
@@ -107,7 +115,7 @@ class State:
 
 
 def state_inputs(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, m2, sigma2, n, T, model, dimension,
-                 hcs_order, sonine_order, cumulants, equipartition) -> State:
+                 hcs_order, hcs_closure, sonine_order, cumulants, equipartition) -> State:
     """Validate the state options (one-line errors naming the parameter and its range).
 
     The rules are those of the API (:mod:`granmix.inputs`, :mod:`granmix.models`): ``--alpha``
@@ -118,8 +126,9 @@ def state_inputs(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, m
         alphas, names = resolve_restitution(alpha, alpha11, alpha22, alpha12, option_prefix="--")
         raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
         inputs = {k: validate_scalar(names.get(k, k), v, spec_name=k) for k, v in raw.items()}
-        approx = Approximation.resolve(model, dimension=dimension, hcs_order=hcs_order, sonine_order=sonine_order,
-                                       cumulants=cumulants, equipartition=equipartition or None)
+        approx = Approximation.resolve(model, dimension=dimension, hcs_order=hcs_order, hcs_closure=hcs_closure,
+                                       sonine_order=sonine_order, cumulants=cumulants,
+                                       equipartition=equipartition or None)
     except ValueError as exc:
         fail(str(exc))
     return State(inputs, approx)

@@ -12,7 +12,8 @@ Python when called from Python (for inspection, benchmarks and the derivation to
 Stage contract (``d`` float dimension, ``sonine`` int code with 0 = the GMD06 scheme,
 ``hcs_order`` int, ``equipartition`` bool -- explicit arguments, never globals):
 
-* :func:`hcs_stage` ``(mixture, d, hcs_order, closure, equipartition) -> (HCSState, status)``;
+* :func:`hcs_stage` ``(mixture, d, hcs_order, closure, equipartition) -> (HCSState, status)``
+  (GMD06's HCS: :func:`gmd06_hcs_stage` and :func:`hcs_flags`);
 * :func:`transport_stage` ``(mixture, hcs, d, sonine, hcs_order, closure, cf, ws) ->
   (Transport, status)``; for the GMD06 scheme with GMD06's HCS :func:`gmd06_transport` =
   :func:`collision_stage` → :func:`mass_flux_stage` → :func:`heat_flux_stage` →
@@ -88,6 +89,8 @@ from .transport import (
 
 __all__ = [
     "hcs_stage",
+    "gmd06_hcs_stage",
+    "hcs_flags",
     "hcs_state",
     "collision_stage",
     "mass_flux_stage",
@@ -268,22 +271,16 @@ def hcs_state(m, gamma, d, hcs_order, equipartition):
 
 
 @jitable
-def hcs_stage(m, d, hcs_order, closure, equipartition):
-    r"""Stage 1, the homogeneous cooling state: ``(HCSState, status)``.
+def gmd06_hcs_stage(m, d, hcs_order, equipartition):
+    r"""GMD06's homogeneous cooling state (``hcs_order`` 0 or 1, linear closure):
+    ``(HCSState, status)``.
 
-    GMD06's HCS (``hcs_order <= 1`` with the linear closure): solves
-    :math:`\zeta_1^* = \zeta_2^*` for :math:`\gamma` (Maxwellian root first, then with the
-    cumulants solved at each trial :math:`\gamma`), unless ``equipartition`` or all
+    Solves :math:`\zeta_1^* = \zeta_2^*` for :math:`\gamma` (Maxwellian root first, then
+    with the cumulants solved at each trial :math:`\gamma`), unless ``equipartition`` or all
     :math:`\alpha_{ij} = 1` (the elastic HCS is equilibrium exactly: :math:`\gamma = 1`,
-    :math:`\zeta^* = 0`).  Any other HCS order or closure: the Sonine HCS of
-    :mod:`granmix.theory.sonine.hcs`, started from GMD06's root (:func:`_sonine_hcs`).
-
-    Flags ``gamma_unsolved`` (all fields NaN), ``distribution_negative`` (the negative part of
-    a truncated distribution holds more than 1e-4 of the particles of its species,
-    :func:`granmix.theory.sonine.hcs.negative_fraction`) and ``hcs_untrusted`` (a Sonine
-    coefficient :math:`|a_{k,i}| > 0.5`, or no root of the HCS equations of order ``K``).
+    :math:`\zeta^* = 0`).  Flags only ``gamma_unsolved`` (all fields NaN); the other HCS flags
+    are :func:`hcs_flags`.
     """
-    status = 0
     cum = hcs_order >= 1
     elastic = m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0
     if equipartition or elastic:
@@ -295,15 +292,20 @@ def hcs_stage(m, d, hcs_order, closure, equipartition):
         if not ok or not math.isfinite(s):
             return _nan_hcs(), st.GAMMA_UNSOLVED
         gamma = math.exp(s)
-    h = hcs_state(m, gamma, d, min(hcs_order, 1), equipartition)
+    h = hcs_state(m, gamma, d, hcs_order, equipartition)
     if elastic:  # remove the O(1e-17) round-off of the cooling rate and its derivative
         h = HCSState(h.gamma, h.gamma1, h.gamma2, 0.0, h.c1, h.c2, h.dgamma, h.dgamma1, h.dgamma2, 0.0,
                      h.dc1, h.dc2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-    elif hcs_order >= 2 or (hcs_order == 1 and closure != 0):
-        h, ok = _sonine_hcs(m, h, d, hcs_order, closure)
-        if not ok:
-            return _nan_hcs(), st.GAMMA_UNSOLVED | st.HCS_UNTRUSTED
-    if cum:
+    return h, 0
+
+
+@stage
+def hcs_flags(h, d, hcs_order):
+    """``distribution_negative`` (the negative part of a truncated distribution holds more than
+    1e-4 of the particles of its species, :func:`granmix.theory.sonine.hcs.negative_fraction`)
+    and ``hcs_untrusted`` (a Sonine coefficient :math:`|a_{k,i}| > 0.5`)."""
+    status = 0
+    if hcs_order >= 1:
         a = _coefficients(h, hcs_order)
         for i in range(2):
             if negative_fraction(d, a[i], hcs_order) > NEGATIVE_FRACTION_TOL:
@@ -311,7 +313,28 @@ def hcs_stage(m, d, hcs_order, closure, equipartition):
             for k in range(2, hcs_order + 2):
                 if not abs(a[i, k]) <= SONINE_COEFFICIENT_MAX:
                     status |= st.HCS_UNTRUSTED
-    return h, status
+    return status
+
+
+@stage
+def hcs_stage(m, d, hcs_order, closure, equipartition):
+    r"""Stage 1, the homogeneous cooling state: ``(HCSState, status)``.
+
+    GMD06's HCS (:func:`gmd06_hcs_stage`) for ``hcs_order <= 1`` with the linear closure;
+    any other order or closure: the Sonine HCS of :mod:`granmix.theory.sonine.hcs`, started
+    from GMD06's first-Sonine root (:func:`_sonine_hcs`).  Flags ``gamma_unsolved`` (all
+    fields NaN; with ``hcs_untrusted`` when the order-``K`` equations have no root), and
+    those of :func:`hcs_flags`.
+    """
+    h, status = gmd06_hcs_stage(m, d, min(hcs_order, 1), equipartition)
+    if status & st.GAMMA_UNSOLVED:
+        return h, status
+    elastic = m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0
+    if not elastic and (hcs_order >= 2 or (hcs_order == 1 and closure != 0)):
+        h, ok = _sonine_hcs(m, h, d, hcs_order, closure)
+        if not ok:
+            return _nan_hcs(), st.GAMMA_UNSOLVED | st.HCS_UNTRUSTED
+    return h, hcs_flags(h, d, hcs_order)
 
 
 @jitable
