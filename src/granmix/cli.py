@@ -19,13 +19,22 @@ from typing import Optional
 import numpy as np
 import typer
 
-try:  # typer < 0.20 depends on click; newer typer vendors it
-    from click import exceptions as _click_exc
-except ImportError:  # pragma: no cover - depends on the installed typer
-    from typer._click import exceptions as _click_exc
+def _usage_exceptions():
+    """The click exception module that typer really raises from, and the Exit/Abort classes.
 
-_EXIT = tuple({typer.Exit, getattr(_click_exc, "Exit", typer.Exit)})
-_ABORT = tuple({typer.Abort, getattr(_click_exc, "Abort", typer.Abort)})
+    typer < 0.20 raises ``click.exceptions``; newer typer vendors click as ``typer._click``
+    (even when a separate ``click`` is installed).  Take the module of the class typer
+    exports, so that the right one is caught whatever else is importable.
+    """
+    import importlib
+
+    mod = importlib.import_module(typer.BadParameter.__module__)
+    click_exc = (mod.ClickException,)
+    exits, aborts = {typer.Exit, getattr(mod, "Exit", typer.Exit)}, {typer.Abort, getattr(mod, "Abort", typer.Abort)}
+    return mod, click_exc, tuple(exits), tuple(aborts)
+
+
+_click_exc, _CLICK_ERRORS, _EXIT, _ABORT = _usage_exceptions()
 
 from . import __version__
 from .api import INPUT_NAMES, OUTPUT_META, OUTPUT_NAMES, evaluate
@@ -38,6 +47,20 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
     help="Kinetic theory of dilute granular binary mixtures (Boltzmann + Chapman–Enskog, Sonine).",
 )
+
+
+def _print_version(value: bool) -> None:
+    if value:
+        typer.echo(f"granmix {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(
+    version: bool = typer.Option(False, "--version", is_eager=True, callback=_print_version,
+                                 help="print the version and exit"),
+):
+    pass
 
 
 class InputError(Exception):
@@ -306,9 +329,12 @@ _register_subcommands()
 
 
 def main(argv=None) -> int:
-    """Entry point of the ``granmix`` console script."""
+    """Entry point of the ``granmix`` console script; returns the exit code.
+
+    Usage and input errors print one line ``granmix: error: ...`` on stderr and return 2.
+    """
     try:
-        app(args=argv, standalone_mode=False, prog_name="granmix")
+        rc = app(args=argv, standalone_mode=False, prog_name="granmix")
     except InputError as exc:
         typer.echo(f"granmix: error: {exc}", err=True)
         return 2
@@ -317,12 +343,18 @@ def main(argv=None) -> int:
     except _ABORT:
         typer.echo("granmix: aborted", err=True)
         return 1
-    except _click_exc.ClickException as exc:
+    except _CLICK_ERRORS as exc:
         if type(exc).__name__ == "NoArgsIsHelpError":
+            typer.echo(exc.format_message())
             return 0
-        typer.echo(f"granmix: error: {exc.format_message()}", err=True)
+        typer.echo(f"granmix: error: {_one_line(exc.format_message())}", err=True)
         return 2
-    return 0
+    # standalone_mode=False: a sub-command's ``typer.Exit(code)`` comes back as the return value
+    return rc if isinstance(rc, int) and not isinstance(rc, bool) else 0
+
+
+def _one_line(message: str) -> str:
+    return " ".join(str(message).split())
 
 
 if __name__ == "__main__":  # pragma: no cover
