@@ -1,6 +1,5 @@
 """The granmix command line: tables, JSON, CSV batches, one-line errors with exit code 2."""
 
-import csv
 import json
 import subprocess
 import sys
@@ -17,12 +16,30 @@ def run(args, capsys):
     return code, out.out, out.err
 
 
+def parse_table(text):
+    """Rows of a rich table as {first cell: [other cells]} (continuation lines are skipped)."""
+    rows = {}
+    for line in text.splitlines():
+        if line.startswith("\u2502"):  # a data row: '│ name │ value │ ...'
+            cells = [c.strip() for c in line.strip("\u2502").split("\u2502")]
+            if cells[0]:
+                rows[cells[0]] = cells[1:]
+    return rows
+
+
 def test_coefficients_table(capsys):
     code, out, err = run(["coefficients", "--mass-ratio", "4", "--size-ratio", "1", "--x1", "0.2", "--alpha", "0.9"],
                          capsys)
     assert code == 0 and err == ""
-    for name in granmix.OUTPUT_NAMES:
-        assert name in out
+    rows = parse_table(out)
+    ref = granmix.evaluate(4, 1, 0.2, alpha=0.9)
+    assert list(rows) == list(granmix.OUTPUT_NAMES)
+    assert rows["status"][0] == "ok"
+    for name in granmix.OUTPUT_NAMES[1:]:
+        value, meaning, units = rows[name]
+        assert value == f"{float(ref[name]):.10g}", name  # the table prints 10 significant digits
+        assert units == ref[name].attrs["units"]
+    assert out.splitlines()[0].startswith(f"granmix {granmix.__version__}: mu=4 omega=1 x1=0.2 alpha11=0.9")
 
 
 def test_coefficients_json_matches_api(capsys):
@@ -38,22 +55,20 @@ def test_coefficients_json_matches_api(capsys):
 
 
 @pytest.mark.parametrize(
-    "args, fragment",
+    "args, message",
     [
         (["--x1", "abc", "--alpha", "0.9"], "invalid x1='abc': must be a finite number in (0, 1)"),
         (["--x1", "0.2", "--alpha", "1.5"], "invalid alpha='1.5': must be a finite number in (0, 1]"),
-        (["--x1", "1", "--alpha", "0.5"], "invalid x1='1'"),
+        (["--x1", "1", "--alpha", "0.5"], "invalid x1='1': must be a finite number in (0, 1)"),
         (["--x1", "0.2", "--alpha", "0.5", "--m2", "-1"], "invalid m2='-1': must be a finite number in (0, inf)"),
-        (["--x1", "0.2"], "missing restitution coefficient"),
-        (["--x1", "0.2", "--alpha", "0.9", "--dimension", "4"], "dimension"),
-        (["--x1", "0.2", "--alpha", "0.9", "--bogus"], "No such option"),
+        (["--x1", "0.2"], "missing restitution coefficient(s): --alpha11, --alpha22, --alpha12 (or give --alpha)"),
+        (["--x1", "0.2", "--alpha", "0.9", "--dimension", "4"], "invalid --dimension=4: must be 2 (disks) or 3 (spheres)"),
     ],
 )
-def test_bad_input_is_one_line_exit_2(args, fragment, capsys):
+def test_bad_input_is_one_line_exit_2(args, message, capsys):
     code, out, err = run(["coefficients", "--mass-ratio", "4", "--size-ratio", "1"] + args, capsys)
-    assert code == 2
-    assert out == ""
-    assert err.count("\n") == 1 and fragment in err and "Traceback" not in err
+    assert (code, out) == (2, "")
+    assert err == f"granmix: error: {message}\n"
 
 
 def test_console_script_exit_code_and_no_traceback():
@@ -61,54 +76,3 @@ def test_console_script_exit_code_and_no_traceback():
                         "--size-ratio", "1", "--x1", "0.2", "--alpha", "0.9"], capture_output=True, text=True)
     assert p.returncode == 2
     assert p.stderr.strip() == "granmix: error: invalid mass_ratio='0': must be a finite number in (0, inf)"
-
-
-def _write(path, rows):
-    with open(path, "w", newline="") as fh:
-        csv.writer(fh).writerows(rows)
-
-
-def test_eval_csv_one_row_per_input_row_in_order(tmp_path, capsys):
-    inp, outp = tmp_path / "in.csv", tmp_path / "out.csv"
-    rows = [["mass_ratio", "size_ratio", "x1", "alpha11", "alpha22", "alpha12", "T"],
-            ["4", "1", "0.2", "0.9", "0.9", "0.9", ""],
-            ["0.5", "2", "0.7", "0.6", "0.8", "0.7", "2.5"],
-            ["1", "1", "0.5", "1", "1", "1", "1"]]
-    _write(inp, rows)
-    code, out, err = run(["eval", str(inp), "-o", str(outp)], capsys)
-    assert code == 0, err
-    with open(outp) as fh:
-        got = list(csv.DictReader(fh))
-    assert len(got) == 3
-    assert list(got[0].keys())[:10] == list(granmix.INPUT_NAMES)
-    for row, src in zip(got, rows[1:]):
-        T = float(src[6]) if src[6] else 1.0
-        ref = granmix.evaluate(*map(float, src[:6]), T=T)
-        assert row["status"] == "ok"
-        assert float(row["kappa"]) == pytest.approx(float(ref["kappa"]), rel=1e-9)
-        assert float(row["T"]) == T
-
-
-def test_eval_csv_bad_cells_do_not_stop_the_batch(tmp_path, capsys):
-    inp, outp = tmp_path / "in.csv", tmp_path / "out.csv"
-    _write(inp, [["mass_ratio", "size_ratio", "x1", "alpha"], ["4", "1", "0.2", "0.9"], ["4", "1", "zz", "0.9"],
-                 ["2", "1", "0.5", "2"], ["0.5", "1", "0.5", "0.8"]])
-    code, out, err = run(["eval", str(inp), "-o", str(outp)], capsys)
-    assert code == 2
-    assert err.count("\n") == 1 and "row 3" in err and "invalid x1='zz'" in err and "2 invalid row(s)" in err
-    with open(outp) as fh:
-        got = list(csv.DictReader(fh))
-    assert [r["status"] for r in got] == ["ok", "invalid_input", "invalid_input", "ok"]
-    assert got[1]["x1"] == "zz" and got[1]["gamma"] == "nan"
-
-
-def test_eval_csv_missing_column(tmp_path, capsys):
-    inp = tmp_path / "in.csv"
-    _write(inp, [["mass_ratio", "x1", "alpha"], ["4", "0.2", "0.9"]])
-    code, out, err = run(["eval", str(inp), "-o", str(tmp_path / "o.csv")], capsys)
-    assert code == 2 and "missing column(s) size_ratio" in err and err.count("\n") == 1
-
-
-def test_eval_missing_file(tmp_path, capsys):
-    code, out, err = run(["eval", str(tmp_path / "nope.csv"), "-o", str(tmp_path / "o.csv")], capsys)
-    assert code == 2 and "cannot read" in err

@@ -6,7 +6,6 @@ traceback.  The presentation layer only formats what :func:`granmix.evaluate` co
 
 from __future__ import annotations
 
-import csv
 import functools
 import inspect
 import json
@@ -225,86 +224,60 @@ def coefficients(
     Console(width=140).print(table)
 
 
-def _read_csv(path: Path):
-    try:
-        fh = open(path, newline="")
-    except OSError as exc:
-        _fail(f"cannot read {path}: {exc.strerror}")
-    with fh:
-        reader = csv.DictReader(fh)
-        if reader.fieldnames is None:
-            _fail(f"{path}: empty file (expected a header with {', '.join(REQUIRED)}, alpha11, alpha22, alpha12)")
-        header = [h.strip() for h in reader.fieldnames]
-        rows = [[(c or "").strip() for c in (row.get(f) for f in reader.fieldnames)] for row in reader]
-    return header, rows
-
-
 @app.command("eval")
 def eval_csv(
-    infile: Path = typer.Argument(..., help="input CSV with columns mass_ratio, size_ratio, x1, alpha11, "
-                                            "alpha22, alpha12 (optional m2, sigma2, n, T; or alpha)"),
-    output: Path = typer.Option(..., "-o", "--output", help="output CSV (one row per input row, same order)"),
+    infile: Path = typer.Argument(..., help="input table (CSV, netCDF .nc, Parquet .parquet) with columns "
+                                            "mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12 (or alpha); "
+                                            "optional m2, sigma2, n, T; other columns are passed through"),
+    output: Path = typer.Option(..., "-o", "--output", help="output table, format by suffix: .csv, .nc, .parquet "
+                                                           "(one row per input row, same order)"),
     dimension: int = typer.Option(3, "--dimension", "-d", help="3 (spheres) or 2 (disks)"),
     cumulants: bool = typer.Option(True, "--cumulants/--no-cumulants", help="include the HCS cumulants c_i"),
     equipartition: bool = typer.Option(False, "--equipartition", help="force T1 = T2 (gamma = 1)"),
+    chunk_rows: int = typer.Option(100_000, "--chunk-rows", help="rows per chunk (memory grows with it)"),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar on stderr"),
 ):
-    """Batch evaluation of a CSV file.
+    """Batch evaluation of a table, streamed in chunks (granmix.io).
 
     Invalid cells do not stop the batch: their rows get NaN outputs and status
-    'invalid_input', the error is reported on stderr, and the exit code is 2.
+    'invalid_input', the first problem is reported on stderr, and the exit code is 2.
     """
+    from . import io
+
     if dimension not in (2, 3):
         _fail(f"invalid --dimension={dimension}: must be 2 (disks) or 3 (spheres)")
-    header, rows = _read_csv(infile)
-    cols = {h: i for i, h in enumerate(header)}
-    if "alpha" in cols and not any(a in cols for a in ("alpha11", "alpha22", "alpha12")):
-        alias = {"alpha11": "alpha", "alpha22": "alpha", "alpha12": "alpha"}
-    else:
-        alias = {}
-    needed = list(REQUIRED) + ["alpha11", "alpha22", "alpha12"]
-    missing = [c for c in needed if alias.get(c, c) not in cols]
-    if missing:
-        _fail(f"{infile}: missing column(s) {', '.join(missing)}; found {', '.join(header) or 'none'}")
-    data = {}
-    raw_inputs = {}
-    first_error = None
-    n_bad_rows = set()
-    for name in INPUT_NAMES:
-        spec = INPUT_SPECS[name]
-        col = cols.get(alias.get(name, name))
-        vals = np.empty(len(rows))
-        raw = []
-        for r, row in enumerate(rows):
-            cell = row[col] if col is not None and col < len(row) else ""
-            if col is None or (cell == "" and spec.default is not None):
-                vals[r] = spec.default
-                raw.append(_fmt(spec.default))
-                continue
-            raw.append(cell)
-            try:
-                vals[r] = validate_scalar(name, cell)
-            except ValueError as exc:
-                vals[r] = np.nan
-                n_bad_rows.add(r)
-                if first_error is None:
-                    first_error = f"row {r + 2} of {infile}: {exc}"  # +2: header is line 1
-        data[name] = vals
-        raw_inputs[name] = raw
-    res = evaluate(**data, dimension=dimension, cumulants=cumulants, equipartition=equipartition)
-    out_cols = list(OUTPUT_NAMES)
+    if chunk_rows < 1:
+        _fail(f"invalid --chunk-rows={chunk_rows}: must be an integer >= 1")
+    bar, update = _progress_bar(enabled=not quiet)
     try:
-        with open(output, "w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(list(INPUT_NAMES) + out_cols)
-            arrays = {k: np.atleast_1d(res[k].values) for k in out_cols if k != "status"}
-            status = np.atleast_1d(res["status_text"].values)
-            for r in range(len(rows)):
-                w.writerow([raw_inputs[k][r] for k in INPUT_NAMES] + [status[r]]
-                           + [_fmt(float(arrays[k][r])) for k in out_cols[1:]])
-    except OSError as exc:
-        _fail(f"cannot write {output}: {exc.strerror}")
-    if first_error is not None:
-        _fail(f"{first_error} ({len(n_bad_rows)} invalid row(s) written with NaN and status invalid_input)")
+        with bar:
+            summary = io.evaluate_table(infile, output, dimension=dimension, cumulants=cumulants,
+                                        equipartition=equipartition, chunk_rows=chunk_rows, progress=update)
+    except io.TableError as exc:
+        _fail(str(exc))
+    if summary.first_error is not None:
+        _fail(f"{summary.first_error} ({summary.invalid_rows} invalid row(s) written with NaN and "
+              f"status invalid_input)")
+
+
+def _progress_bar(enabled: bool):
+    """A transient rich progress bar on stderr (drawn only on a terminal); (context, callback)."""
+    from contextlib import nullcontext
+
+    if not enabled or not sys.stderr.isatty():
+        return nullcontext(), None
+    from rich.console import Console
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+    bar = Progress(TextColumn("granmix eval"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"),
+                   TextColumn("{task.fields[rows]:,} rows"), TimeElapsedColumn(), TimeRemainingColumn(),
+                   console=Console(stderr=True), transient=True)
+    task = bar.add_task("eval", total=None, rows=0)
+
+    def update(rows, position, total):
+        bar.update(task, completed=position, total=total, rows=rows)
+
+    return bar, update
 
 
 def _register_subcommands():
