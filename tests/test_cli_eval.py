@@ -225,18 +225,18 @@ def test_parquet_round_trip(tmp_path, capsys):
 
 
 def test_csv_writer_without_pyarrow_gives_the_same_numbers(tmp_path):
-    """The pandas CSV writer (no pyarrow) and the pyarrow one write the same numbers."""
+    """Without pyarrow (csv-module writer) the CSV has the same columns, text and numbers."""
     inputs = random_states(15, seed=5)
     rows = [["id"] + COLS] + [[str(i)] + [repr(float(inputs[c][i])) for c in COLS] for i in range(15)]
     rows[2][1] = "x"
     write_csv(tmp_path / "in.csv", rows)
     code = ("import sys; sys.modules['pyarrow'] = None; from granmix.cli import main; "
             "sys.exit(main(sys.argv[1:]))")
-    p = subprocess.run([sys.executable, "-c", code, "eval", "in.csv", "-o", "pandas.csv"], cwd=tmp_path,
+    p = subprocess.run([sys.executable, "-c", code, "eval", "in.csv", "-o", "nopyarrow.csv"], cwd=tmp_path,
                        capture_output=True, text=True)
     assert p.returncode == 2 and p.stderr.count("\n") == 1, p.stderr
     assert main(["eval", str(tmp_path / "in.csv"), "-o", str(tmp_path / "default.csv")]) == 2
-    a, b = read_csv(tmp_path / "pandas.csv"), read_csv(tmp_path / "default.csv")
+    a, b = read_csv(tmp_path / "nopyarrow.csv"), read_csv(tmp_path / "default.csv")
     assert [list(r) for r in a] == [list(r) for r in b]
     for ra, rb in zip(a, b):
         for k in ra:

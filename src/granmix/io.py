@@ -29,8 +29,9 @@ Errors
     (unreadable file, missing columns, unknown format) raise :class:`TableError` with a
     one-line message.
 
-``pyarrow``, when installed, also writes CSV about 5-10x faster than pandas (see
-``benchmarks/bench_eval_io.py``); both give the same numbers.
+``pyarrow``, when installed, also writes CSV several times faster than the standard
+library's csv module used otherwise (see ``benchmarks/bench_eval_io.py``); both write the
+same numbers (shortest round-trip form).
 """
 
 from __future__ import annotations
@@ -405,11 +406,15 @@ class _CSVWriter:
             table = pa.Table.from_arrays(arrays, names=list(cols))
             pacsv.write_csv(table, self._fh, write_options=pacsv.WriteOptions(
                 include_header=self._first, quoting_style="needed"))
-        else:
-            import pandas as pd
+        else:  # the csv module formats floats in C (repr: shortest round-trip), ~2x faster than pandas
+            import io as _io
 
-            pd.DataFrame(cols).to_csv(self._fh, header=self._first, index=False, na_rep="nan",
-                                      lineterminator="\n", encoding="utf-8")
+            text = _io.TextIOWrapper(self._fh, encoding="utf-8", newline="", write_through=True)
+            w = csv.writer(text, lineterminator="\n")
+            if self._first:
+                w.writerow(list(cols))
+            w.writerows(zip(*[np.asarray(v).tolist() for v in cols.values()]))
+            text.detach()
         self._first = False
 
     def close(self, cols_if_empty: dict | None = None):
