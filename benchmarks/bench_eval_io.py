@@ -2,7 +2,7 @@
 
 Each case runs in a fresh process that loads the compiled kernel, then times the call
 ``granmix.cli.main(["eval", IN, "-o", OUT, "--quiet"])``; the process's peak resident
-memory is read from ``os.wait4``; "compute" is
+memory is its ``VmHWM`` (``/proc/self/status``, read at its end); "compute" is
 :func:`granmix.evaluate` alone on the same rows, in this process, so that the I/O share
 can be read off.  The baseline is the 0.1.0 ``granmix eval`` (csv module, a Python loop
 over cells for validation and formatting, whole table in memory), reproduced verbatim
@@ -138,7 +138,17 @@ def child(impl: str, infile: str, output: str) -> None:
     else:
         code = cli_main(["eval", infile, "-o", output, "--quiet"])
     dt = time.perf_counter() - t0
-    print(f"{dt:.6f} {code}")
+    print(f"{dt:.6f} {code} {_peak_rss_mib():.1f}")
+
+
+def _peak_rss_mib() -> float:
+    """VmHWM of this process (reset by exec, unlike getrusage's ru_maxrss after fork)."""
+    for line in open("/proc/self/status"):
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1]) / 1024.0
+    import resource
+
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
 def run_child(impl, infile, output):
@@ -146,17 +156,17 @@ def run_child(impl, infile, output):
     t0 = time.perf_counter()
     p = subprocess.Popen([sys.executable, __file__, "--_child", impl, str(infile), str(output)],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    _, status, usage = os.wait4(p.pid, 0)
+    _, status, _ = os.wait4(p.pid, 0)
     wall = time.perf_counter() - t0
     out, err = p.stdout.read().decode(), p.stderr.read().decode()
     p.stdout.close()
     p.stderr.close()
     if os.waitstatus_to_exitcode(status) != 0 or not out.strip():
         raise SystemExit(f"{impl} on {infile} failed: {err.strip()[-2000:]}")
-    seconds, code = out.split()
+    seconds, code, rss = out.split()
     if code != "0":
         raise SystemExit(f"{impl} on {infile} exited {code}: {err.strip()}")
-    return float(seconds), wall, usage.ru_maxrss / 1024.0
+    return float(seconds), wall, float(rss)
 
 
 def main() -> None:
@@ -211,7 +221,7 @@ def main() -> None:
             out.unlink()
     print("# eval s: the eval call in a fresh process after loading the kernel; compute s: granmix.evaluate "
           "alone on the same rows in one call (above 10^6 rows: the first 10^6, scaled); I/O s = eval - compute; "
-          "peak RSS of the whole process (os.wait4)")
+          "peak RSS = VmHWM of the whole process")
 
 
 def _cpu_name() -> str:

@@ -187,8 +187,9 @@ def test_netcdf_output_matches_api_with_units_and_flags(tmp_path, capsys):
             assert same(ds[k].values, ref[k].values), k
             assert ds[k].attrs["units"] == ref[k].attrs["units"]
         assert np.array_equal(ds["status"].values, ref["status"].values)
-        assert list(ds["status_text"].values) == list(ref["status_text"].values)
+        assert list(granmix.status.describe(ds["status"].values)) == list(ref["status_text"].values)
         assert ds["status"].attrs["flag_meanings"] == ref["status"].attrs["flag_meanings"]
+        assert list(ds["status"].attrs["flag_masks"]) == list(ref["status"].attrs["flag_masks"])
         assert math.isnan(float(ds["x1"][3]))
         assert (ds.attrs["dimension"], ds.attrs["cumulants"]) == (2, 0)
 
@@ -222,6 +223,7 @@ def test_parquet_round_trip(tmp_path, capsys):
     for k in OUTS:
         assert same(got[k].to_numpy(), ref[k].values), k
     assert list(got["status"]) == list(ref["status"].values)
+    assert list(got["status_text"]) == list(ref["status_text"].values)
 
 
 def test_csv_writer_without_pyarrow_gives_the_same_numbers(tmp_path):

@@ -19,9 +19,12 @@ Output
     :data:`granmix.OUTPUT_NAMES`.  In CSV, ``status`` is the text (``ok`` or the flag
     names) and numbers are written in full precision (shortest round-trip form); an invalid
     cell is echoed as given.  In netCDF and Parquet, as in :func:`granmix.evaluate`'s
-    Dataset, ``status`` is the integer bitmask (with CF ``flag_masks``/``flag_meanings``)
-    and ``status_text`` its text; inputs are float64 (NaN where invalid); units and equation
-    references are attributes (netCDF) or schema metadata (Parquet).
+    Dataset, ``status`` is the integer bitmask; netCDF describes it with the CF attributes
+    ``flag_masks``/``flag_meanings`` (decode with :func:`granmix.status.describe`), Parquet,
+    which has no such convention, adds the text column ``status_text``.  Inputs are float64
+    (NaN where invalid); units and equation references are variable attributes (netCDF) or
+    field metadata (Parquet); the approximation is in the global attributes / schema
+    metadata.
 Errors
     An invalid cell never stops the batch: its row gets NaN outputs and status
     ``invalid_input``; :class:`Summary` records the first problem (row number and the
@@ -423,6 +426,9 @@ class _CSVWriter:
         self._fh.close()
 
 
+_NC_CHUNK = 1 << 15  # elements per HDF5 chunk of every output variable
+
+
 class _NetCDFWriter:
     fmt = "netcdf"
 
@@ -448,9 +454,11 @@ class _NetCDFWriter:
             for name, v in cols.items():
                 arr = np.asarray(v)
                 dtype = arr.dtype if _is_numeric(arr) else str
-                var = self._ds.createVariable(name, dtype, ("row",), chunksizes=(max(1, min(n, 1 << 16)),)
-                                              if dtype is not str else None)
+                var = self._ds.createVariable(name, dtype, ("row",), chunksizes=(_NC_CHUNK,))
                 var.setncatts(_output_attrs(name))
+                # netCDF-C's default cache per variable (several MiB) times ~50 variables
+                # would hold most of a chunk of every variable: keep one HDF5 chunk each
+                var.set_var_chunk_cache(size=_NC_CHUNK * 8, nelems=1, preemption=1.0)
                 self._vars[name] = var
         for name, v in cols.items():
             arr = np.asarray(v)
@@ -593,7 +601,8 @@ def evaluate_table(infile, outfile, *, dimension: int = 3, cumulants: bool = Tru
                 out["status"] = np.asarray(res["status_text"].values, dtype=object)
             else:
                 out["status"] = np.asarray(res["status"].values)
-                out["status_text"] = np.asarray(res["status_text"].values, dtype=object)
+                if writer.fmt == "parquet":
+                    out["status_text"] = np.asarray(res["status_text"].values, dtype=object)
             for name in OUTPUT_NAMES[1:]:
                 out[name] = np.asarray(res[name].values)
             try:
@@ -608,7 +617,7 @@ def evaluate_table(infile, outfile, *, dimension: int = 3, cumulants: bool = Tru
         empty = {c: np.empty(0, dtype=object) for c in plan.extras}
         empty.update({c: np.empty(0) for c in INPUT_NAMES})
         empty["status"] = np.empty(0, dtype=object if text_status else np.int64)
-        if not text_status:
+        if writer.fmt == "parquet":
             empty["status_text"] = np.empty(0, dtype=object)
         empty.update({c: np.empty(0) for c in OUTPUT_NAMES[1:]})
         writer.close(cols_if_empty=empty)
