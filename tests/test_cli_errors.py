@@ -87,7 +87,7 @@ def test_every_error_is_one_line_exit_2(args, names, capsys, tmp_path, monkeypat
     assert code == 2, (code, out, err)
     assert out == ""
     assert err.endswith("\n") and err.count("\n") == 1, err
-    assert names in err, err
+    assert names.lower() in err.lower(), err  # click capitalizes argument names in some versions
     assert "Traceback" not in err
     assert list(tmp_path.iterdir()) == []  # nothing written, no validation/ directory
 

@@ -40,6 +40,7 @@ same numbers (shortest round-trip form).
 from __future__ import annotations
 
 import csv
+import math
 import os
 import re
 from dataclasses import dataclass
@@ -169,12 +170,15 @@ class _CSVReader:
         self.plan = _plan(columns, path)
         self.total = os.fstat(self._fh.fileno()).st_size  # progress in bytes
         numeric = [c for c in set(self.plan.source.values()) if c is not None]
+        # pandas < 3's default float converter is off by one ulp for ~half of all 17-digit
+        # numbers; its "round_trip" converter is exact (pandas 3: exact by default, option deprecated)
+        exact = {"float_precision": "round_trip"} if int(pd.__version__.split(".")[0]) < 3 else {}
         try:
             self._reader = pd.read_csv(
                 self._fh, sep=sep, decimal=decimal, encoding="utf-8-sig", header=0, names=columns,
                 dtype={c: str for c in self.plan.extras}, keep_default_na=False,
                 na_values={c: [""] for c in numeric}, skipinitialspace=True, chunksize=chunk_rows,
-                engine="c", on_bad_lines="error", quotechar='"', index_col=False)
+                engine="c", on_bad_lines="error", quotechar='"', index_col=False, **exact)
         except Exception as exc:  # pandas' parser errors
             self._fh.close()
             raise TableError(f"cannot read {path}: {_one_line(exc)}") from None
@@ -339,10 +343,13 @@ def _parse(chunk: dict, plan: _Plan, decimal: str = "."):
             blank = np.isnan(v) if isinstance(raw, pd.Series) else np.zeros(nrows, dtype=bool)
             text = None
         else:  # some cell did not parse as a number: convert cell by cell, keep the text
-            text = pd.Series(np.asarray(raw, dtype=object)).astype("string").str.strip()
-            blank = (text.isna() | (text == "")).to_numpy()
+            arr = np.asarray(raw)
+            if arr.dtype.kind == "S":  # netCDF char data
+                arr = np.char.decode(arr, "utf-8", "replace")
+            text = pd.Series(arr.astype(object), dtype=object).str.strip()
+            blank = (text.isna() | (text == "")).to_numpy(dtype=bool)
             number = text.str.replace(",", ".", regex=False) if decimal == "," else text
-            v = pd.to_numeric(number, errors="coerce").to_numpy(dtype=float, na_value=np.nan)
+            v = np.array([_to_float(x) for x in number.tolist()], dtype=float)
         if spec.default is not None and blank.any():
             v = np.where(blank, spec.default, v)
         col_bad = ~spec.ok(v)
@@ -356,11 +363,19 @@ def _parse(chunk: dict, plan: _Plan, decimal: str = "."):
         if text is None:
             echo[name] = v
         else:  # the value where valid, the cell as given where not
-            e = text.to_numpy(dtype=object, na_value="")
+            e = np.array(text.to_numpy(dtype=object, na_value=""), dtype=object)  # a writable copy
             good = ~col_bad
             e[good] = [repr(x) for x in v[good].tolist()]
             echo[name] = e
     return values, echo, bad, first
+
+
+def _to_float(cell) -> float:
+    """float(cell) (correctly rounded, as granmix.validate_scalar), NaN if it is not a number."""
+    try:
+        return float(cell)
+    except (TypeError, ValueError):
+        return math.nan
 
 
 # ---- writers ------------------------------------------------------------------------------
