@@ -35,9 +35,9 @@ def _usage_exceptions():
 
 _click_exc, _CLICK_ERRORS, _EXIT, _ABORT = _usage_exceptions()
 
-from . import __version__
-from .api import INPUT_NAMES, OUTPUT_META, OUTPUT_NAMES, evaluate
-from .parameters import INPUT_SPECS, validate_scalar
+from .. import __version__
+from ..api import INPUT_NAMES, OUTPUT_META, OUTPUT_NAMES, evaluate
+from ..theory.parameters import INPUT_SPECS, validate_scalar
 
 app = typer.Typer(
     name="granmix",
@@ -283,7 +283,7 @@ def _progress_bar(enabled: bool):
 def _register_subcommands():
     """Mount optional command groups (figures, stability, DSMC) if their modules import."""
     try:
-        from .dsmc import cli as dsmc_cli  # noqa: WPS433
+        from ..dsmc import cli as dsmc_cli  # noqa: WPS433
 
         app.add_typer(dsmc_cli.app, name="dsmc", help="Direct simulation Monte Carlo of the HCS")
         if hasattr(dsmc_cli, "validate_command"):
@@ -291,7 +291,7 @@ def _register_subcommands():
     except ImportError:
         pass
     try:
-        from . import cli_analyses
+        from . import analyses as cli_analyses
 
         cli_analyses.register(app)
     except ImportError:
@@ -329,6 +329,3 @@ def main(argv=None) -> int:
 def _one_line(message: str) -> str:
     return " ".join(str(message).split())
 
-
-if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
