@@ -227,19 +227,29 @@ def test_parquet_round_trip(tmp_path, capsys):
 
 
 def test_csv_writer_without_pyarrow_gives_the_same_numbers(tmp_path):
-    """Without pyarrow (csv-module writer) the CSV has the same columns, text and numbers."""
+    """Without pyarrow (csv-module writer) the CSV has the same columns, text and numbers.
+
+    Both runs are fresh processes after a warm-up one, so that both use the kernel from the
+    numba cache (a process that compiles the kernel itself can differ from one that loads
+    it in the last bit: fastmath reassociation).
+    """
     inputs = random_states(15, seed=5)
     rows = [["id"] + COLS] + [[str(i)] + [repr(float(inputs[c][i])) for c in COLS] for i in range(15)]
     rows[2][1] = "x"
     write_csv(tmp_path / "in.csv", rows)
-    code = ("import sys; sys.modules['pyarrow'] = None; from granmix.cli import main; "
-            "sys.exit(main(sys.argv[1:]))")
-    p = subprocess.run([sys.executable, "-c", code, "eval", "in.csv", "-o", "nopyarrow.csv"], cwd=tmp_path,
-                       capture_output=True, text=True)
-    assert p.returncode == 2 and p.stderr.count("\n") == 1, p.stderr
-    assert main(["eval", str(tmp_path / "in.csv"), "-o", str(tmp_path / "default.csv")]) == 2
-    a, b = read_csv(tmp_path / "nopyarrow.csv"), read_csv(tmp_path / "default.csv")
+    subprocess.run([sys.executable, "-c", "import granmix; granmix.evaluate(1, 1, 0.5, alpha=0.9)"], check=True)
+    results = {}
+    for name, hide in (("nopyarrow", True), ("default", False)):
+        code = ("import sys; " + ("sys.modules['pyarrow'] = None; " if hide else "")
+                + "from granmix.cli import main; sys.exit(main(sys.argv[1:]))")
+        p = subprocess.run([sys.executable, "-c", code, "eval", "in.csv", "-o", f"{name}.csv"], cwd=tmp_path,
+                           capture_output=True, text=True)
+        assert p.returncode == 2 and p.stderr.count("\n") == 1 and "data row 2" in p.stderr, p.stderr
+        results[name] = read_csv(tmp_path / f"{name}.csv")
+    a, b = results["nopyarrow"], results["default"]
     assert [list(r) for r in a] == [list(r) for r in b]
+    with open(tmp_path / "nopyarrow.csv") as fh:
+        assert fh.readline().startswith("id,mass_ratio,")  # unquoted header: the csv-module writer ran
     for ra, rb in zip(a, b):
         for k in ra:
             try:

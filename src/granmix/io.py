@@ -51,7 +51,7 @@ import numpy as np
 
 from . import status as st
 from .api import INPUT_NAMES, OUTPUT_META, OUTPUT_NAMES, evaluate
-from .parameters import INPUT_SPECS, validate_scalar
+from .theory.parameters import INPUT_SPECS, validate_scalar
 
 __all__ = ["evaluate_table", "Summary", "TableError", "REQUIRED_COLUMNS", "DEFAULT_CHUNK_ROWS",
            "table_format"]

@@ -242,7 +242,7 @@ def eval_csv(
     Invalid cells do not stop the batch: their rows get NaN outputs and status
     'invalid_input', the first problem is reported on stderr, and the exit code is 2.
     """
-    from . import io
+    from .. import io
 
     if dimension not in (2, 3):
         _fail(f"invalid --dimension={dimension}: must be 2 (disks) or 3 (spheres)")
