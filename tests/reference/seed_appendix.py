@@ -1,7 +1,7 @@
 """Independent high-precision (mpmath) transcription of GMD06 as printed, d = 3, c_i = 0.
 
 Garzó, Montanero & Dufty, "Mass and heat fluxes for a binary granular mixture at low
-density".  Equations are typed from the paper's LaTeX (shared/seed), with only the
+density".  Equations are typed from the paper's LaTeX (arXiv:cond-mat/0602198), with only the
 corrections listed in docs/errata.md applied:
 
 * E1: (A2) divided by sqrt(pi), so that zeta* is relative to nu0 = sqrt(pi) n sigma12^2 v0.

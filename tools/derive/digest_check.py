@@ -1,4 +1,5 @@
-"""Numerical comparison of the closed forms in /work/shared/notes/cumulants_and_dimension.md
+"""Numerical comparison of the closed forms of the digest note cumulants_and_dimension.md (a project
+note, not distributed: every formula is copied below as printed)
 ("the digest", sections 2, 4, 5, 6.2 and the single-gas collision frequencies of section 7)
 with the collision integrals derived by this package.
 
