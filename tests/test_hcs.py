@@ -85,7 +85,8 @@ def test_quasielastic_temperature_ratio_a02(d):
         a11, a22, a12 = 1 - eps * w
         g = ev(mu, om, x1, a11, a22, a12, dimension=d)["gamma"].values
         qe = quasielastic_temperature_ratio(x1, mu, om, a11, a22, a12, d=d)
-        assert np.all(np.abs(qe - 1) > 0) or True
+        # the O(eps) correction must not vanish (here |gamma - 1|/eps >= 0.19), or the eps^2 test below is empty
+        assert np.all(np.abs(qe - 1) > 0.01 * eps), (qe - 1) / eps
         errs.append(np.abs(g - qe))
     ratio = errs[1] / errs[0]
     assert np.all(ratio < 0.02), ratio  # eps^2 scaling gives 0.01
