@@ -20,12 +20,13 @@ from granmix.cli import main
 ROOT = Path(__file__).resolve().parents[1]
 MARKDOWN = sorted(
     [p for p in [ROOT / "README.md", ROOT / "CHANGELOG.md"] if p.exists()]
-    + list((ROOT / "docs").rglob("*.md")) + list((ROOT / "tools").rglob("*.md"))
+    + [p for p in (ROOT / "docs").rglob("*.md") if not {"_build", "_generated"} & set(p.parts)]
+    + list((ROOT / "tools").rglob("*.md"))
     + list((ROOT / "benchmarks").rglob("*.md"))
 )
 MACHINE_PATH = re.compile(r"(?<![\w.~-])(/work|/home|/root|/tmp|/Users|/mnt|/opt|/var/folders)/|[A-Za-z]:\\\\")
 INTERNAL = re.compile(r"\b(the lead|lead's|mounted by)\b|shared/(seed|notes)", re.IGNORECASE)
-FENCE = re.compile(r"^```([\w-]*)\s*$")
+FENCE = re.compile(r"^```(\S*)")
 
 
 def blocks(path: Path):
@@ -35,7 +36,7 @@ def blocks(path: Path):
         m = FENCE.match(line.strip())
         if m and lang is None:
             lang, buf, start = m.group(1) or "text", [], n + 1
-        elif line.strip() == "```" and lang is not None:
+        elif line.strip() == "```" and lang is not None:  # a closing fence
             out.append((lang, "\n".join(buf), start))
             lang = None
         elif lang is not None:
