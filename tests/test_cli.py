@@ -62,7 +62,8 @@ def test_coefficients_json_matches_api(capsys):
         (["--x1", "1", "--alpha", "0.5"], "invalid x1='1': must be a finite number in (0, 1)"),
         (["--x1", "0.2", "--alpha", "0.5", "--m2", "-1"], "invalid m2='-1': must be a finite number in (0, inf)"),
         (["--x1", "0.2"], "missing restitution coefficient(s): --alpha11, --alpha22, --alpha12 (or give --alpha)"),
-        (["--x1", "0.2", "--alpha", "0.9", "--dimension", "4"], "invalid --dimension=4: must be 2 (disks) or 3 (spheres)"),
+        (["--x1", "0.2", "--alpha", "0.9", "--dimension", "4"],
+         "invalid --dimension=4: must be 2 (disks) or 3 (spheres)"),
     ],
 )
 def test_bad_input_is_one_line_exit_2(args, message, capsys):

@@ -163,8 +163,10 @@ def test_alpha_column_alias_reported_by_column(tmp_path, capsys):
     assert code == 2 and "data row 1 (column alpha): invalid alpha11=1.5" in err
 
 
-needs_netcdf = pytest.mark.skipif(importlib.util.find_spec("netCDF4") is None, reason="netCDF4 not installed (extra 'io')")
-needs_arrow = pytest.mark.skipif(importlib.util.find_spec("pyarrow") is None, reason="pyarrow not installed (extra 'io')")
+needs_netcdf = pytest.mark.skipif(importlib.util.find_spec("netCDF4") is None,
+                                  reason="netCDF4 not installed (extra 'io')")
+needs_arrow = pytest.mark.skipif(importlib.util.find_spec("pyarrow") is None,
+                                 reason="pyarrow not installed (extra 'io')")
 
 
 @needs_netcdf

@@ -93,7 +93,7 @@ def test_no_machine_paths_or_internal_wording(path):
 def _paths_named(tokens):
     """Relative files or directories a command needs to exist (scripts, test paths)."""
     need = []
-    for i, tok in enumerate(tokens):
+    for tok in tokens:
         tok = tok.split("::")[0]
         if tok.endswith(".py") and not tok.startswith("-"):
             need.append(tok)
