@@ -8,6 +8,7 @@ import pytest
 import granmix
 from granmix.analyses import onsager, stability
 from granmix.cli import main
+from granmix.cli.analyses import ONSAGER_MEANINGS
 
 STATE = ["--mass-ratio", "4", "--size-ratio", "1", "--x1", "0.2", "--alpha", "0.9"]
 
@@ -38,16 +39,40 @@ def test_figures_command_writes_and_lists_files(tmp_path, capsys):
     assert not list(out_dir.glob("*.pdf"))
 
 
+def _table_rows(text):
+    """Data rows of a rich table: lists of stripped cells."""
+    return [[c.strip() for c in line.strip("\u2502").split("\u2502")]
+            for line in text.splitlines() if line.startswith("\u2502")]
+
+
+def _number_after(text, label):
+    """The first number printed after ``label`` on its line."""
+    import re
+
+    line = next(ln for ln in text.splitlines() if label in ln)
+    return float(re.search(r"[-+]?[\d.]+(?:e[-+]?\d+)?", line.split(label, 1)[1]).group())
+
+
 def test_modes_table(tmp_path, capsys):
     plot = tmp_path / "modes.png"
     code, out, err = run(["modes"] + STATE + ["--nk", "7", "--plot", str(plot)], capsys)
     assert code == 0 and err == ""
     r = granmix.evaluate(4, 1, 0.2, alpha=0.9)
-    for word in ("Re s1", "Im s4", "s_perp", "k_perp_c", "k_par_c", "critical wavelength", "stable periodic box"):
-        assert word in out
-    assert f"{float(r['k_perp_c']):.6g}" in out and f"{float(r['k_par_c']):.6g}" in out
+    rows = _table_rows(out)
+    k = [float(row[0]) for row in rows]
+    assert k == pytest.approx(np.linspace(0, 1.5, 7), abs=5e-7)
+    # the transverse mode column against eq. (5.6), to the 6 printed digits
+    s_perp = [float(row[-1]) for row in rows]
+    ref = float(r["zeta_star"]) / 2 - float(r["eta_star"]) * np.array(k) ** 2
+    assert s_perp == pytest.approx(ref, rel=1e-5, abs=1e-6)
+    # at k = 0 the longitudinal modes are (-zeta*/2, 0, 0, zeta*/2), eq. (5.14)
+    re0 = sorted(float(v) for v in rows[0][1:9:2])
+    assert re0 == pytest.approx([-float(r["zeta_star"]) / 2, 0, 0, float(r["zeta_star"]) / 2], rel=1e-5, abs=1e-12)
+    assert _number_after(out, "k_perp_c =") == pytest.approx(float(r["k_perp_c"]), rel=1e-5)
+    assert _number_after(out, "k_par_c  =") == pytest.approx(float(r["k_par_c"]), rel=1e-5)
     box_lh, box = stability.max_stable_box(r)
-    assert f"{float(box_lh):.6g} l_H" in out and f"{float(box):.6g} sigma2" in out
+    assert _number_after(out, "L_max =") == pytest.approx(float(box_lh), rel=1e-5)
+    assert _number_after(out, "l_H =") == pytest.approx(float(box), rel=1e-5)
     assert plot.stat().st_size > 0 and plot.read_bytes()[:4] == b"\x89PNG"
 
 
@@ -102,10 +127,15 @@ def test_onsager_json_matches_api(capsys):
 def test_onsager_table(capsys):
     code, out, err = run(["onsager"] + STATE, capsys)
     assert code == 0 and err == ""
-    for k in ("L11", "L1q", "Lq1", "Lqq", "C_p_prime", "P_full", "R_full", "R_printed"):
-        assert k in out
-    assert "[gamma1-1+mu(1-gamma2)]" in out  # brackets are not eaten as rich markup
-    assert f"{float(granmix.evaluate(4, 1, 0.2, alpha=0.9)['P']):.10g}" in out
+    rows = {row[0]: row for row in _table_rows(out)}
+    assert set(rows) == set(ONSAGER_MEANINGS)
+    r = granmix.evaluate(4, 1, 0.2, alpha=0.9)
+    c = onsager.phenomenological_coefficients(r)
+    for key in ("L11", "L12", "L21", "L22", "L1q", "Lq1", "Lq2", "Lqq", "C_p", "C_p_prime"):
+        assert rows[key][1] == f"{float(c[key]):.10g}", key
+    for key in ("P", "Q", "R", "P_full", "R_full"):
+        assert rows[key][1] == f"{float(r[key]):.10g}", key
+    assert "[gamma1-1+mu(1-gamma2)]" in rows["R"][2]  # brackets are not eaten as rich markup
 
 
 @pytest.mark.parametrize("args, fragment", [
