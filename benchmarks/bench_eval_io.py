@@ -50,11 +50,11 @@ def make_input(path: Path, rows: int, seed: int = 0, chunk: int = 1_000_000) -> 
             df.to_csv(fh, header=start == 0, index=False, float_format="%.10g", lineterminator="\n")
 
 
-# ---- the 0.1.0 implementation (src/granmix/cli.py at 83f5bf3), I/O part verbatim ------------
+# ---- the 0.1.0 implementation (src/granmix/cli.py at 83f5bf3), I/O part verbatim (imports updated) --
 
 def baseline_eval(infile: str, output: str, dimension=3, cumulants=True, equipartition=False) -> int:
     from granmix.api import INPUT_NAMES, OUTPUT_NAMES, evaluate
-    from granmix.parameters import INPUT_SPECS, validate_scalar
+    from granmix.theory.parameters import INPUT_SPECS, validate_scalar  # granmix.parameters in 0.1.0
 
     def _fmt(v):
         if isinstance(v, str):
@@ -115,7 +115,8 @@ def compute_only(path: Path, rows: int, repeat: int = 1) -> float:
     import granmix
 
     df = pd.read_csv(path, nrows=rows)
-    cols = {k: np.array(df[k], dtype=float) for k in ("mass_ratio", "size_ratio", "x1", "alpha11", "alpha22", "alpha12")}
+    names = ("mass_ratio", "size_ratio", "x1", "alpha11", "alpha22", "alpha12")
+    cols = {k: np.array(df[k], dtype=float) for k in names}
     best = math.inf
     for _ in range(repeat):
         t0 = time.perf_counter()
