@@ -51,7 +51,10 @@ import numpy as np
 
 from . import status as st
 from .api import INPUT_NAMES, OUTPUT_META, OUTPUT_NAMES, evaluate
-from .theory.parameters import INPUT_SPECS, validate_scalar
+try:  # the one input layer (granmix.inputs), where it exists
+    from .inputs import INPUT_SPECS, validate_scalar
+except ImportError:  # pragma: no cover - before granmix.inputs
+    from .theory.parameters import INPUT_SPECS, validate_scalar
 
 __all__ = ["evaluate_table", "Summary", "TableError", "REQUIRED_COLUMNS", "DEFAULT_CHUNK_ROWS",
            "table_format"]
