@@ -3,8 +3,8 @@
 Each case runs in a fresh process that loads the compiled kernel, then times the call
 ``granmix.cli.main(["eval", IN, "-o", OUT, "--quiet"])``; the process's peak resident
 memory is its ``VmHWM`` (``/proc/self/status``, read at its end); "compute" is
-:func:`granmix.evaluate` alone on the same rows, in this process, so that the I/O share
-can be read off.  The baseline is the 0.1.0 ``granmix eval`` (csv module, a Python loop
+:func:`granmix.evaluate` alone on the same rows, in the same process right after, so that
+the I/O share can be read off.  The baseline is the 0.1.0 ``granmix eval`` (csv module, a Python loop
 over cells for validation and formatting, whole table in memory), reproduced verbatim
 below as :func:`baseline_eval`, run on the same file in the same session.
 
@@ -139,7 +139,11 @@ def child(impl: str, infile: str, output: str) -> None:
     else:
         code = cli_main(["eval", infile, "-o", output, "--quiet"])
     dt = time.perf_counter() - t0
-    print(f"{dt:.6f} {code} {_peak_rss_mib():.1f}")
+    rss = _peak_rss_mib()  # before the compute-only measurement below allocates its own arrays
+    rows = sum(1 for _ in open(infile)) - 1
+    sample = min(rows, 1_000_000)
+    comp = compute_only(Path(infile), sample) * rows / sample  # same process, right after the eval
+    print(f"{dt:.6f} {code} {rss:.1f} {comp:.6f}")
 
 
 def _peak_rss_mib() -> float:
@@ -164,10 +168,10 @@ def run_child(impl, infile, output):
     p.stderr.close()
     if os.waitstatus_to_exitcode(status) != 0 or not out.strip():
         raise SystemExit(f"{impl} on {infile} failed: {err.strip()[-2000:]}")
-    seconds, code, rss = out.split()
+    seconds, code, rss, comp = out.split()
     if code != "0":
         raise SystemExit(f"{impl} on {infile} exited {code}: {err.strip()}")
-    return float(seconds), wall, float(rss)
+    return float(seconds), wall, float(rss), float(comp)
 
 
 def main() -> None:
@@ -199,14 +203,12 @@ def main() -> None:
     granmix.evaluate(1, 1, 0.5, alpha=0.9)  # compile / load the numba cache outside the timings
     work = Path(args.workdir or tempfile.mkdtemp(prefix="bench_eval_io_"))
     work.mkdir(parents=True, exist_ok=True)
-    print("| rows | implementation | output | eval s | rows/s | compute s | I/O s | process wall s | peak RSS MiB |")
-    print("|---:|---|---|---:|---:|---:|---:|---:|---:|")
+    print("| rows | implementation | output | eval s | rows/s | compute s | I/O s | peak RSS MiB |")
+    print("|---:|---|---|---:|---:|---:|---:|---:|")
     for rows in args.rows:
         inp = work / f"in_{rows}.csv"
         if not inp.exists():
             make_input(inp, rows)
-        sample = min(rows, 1_000_000)
-        comp = compute_only(inp, sample) * rows / sample  # extrapolated linearly above 10^6 rows
         cases = []
         if rows <= args.baseline_max:
             cases.append(("baseline", "0.1.0 (csv module)", "csv"))
@@ -216,13 +218,13 @@ def main() -> None:
             cases.append(("no-pyarrow", "granmix.io, no pyarrow (csv module writer)", "csv"))
         for impl, label, fmt in cases:
             out = work / f"out.{fmt}"
-            seconds, wall, rss = run_child(impl, inp, out)
+            seconds, _, rss, comp = run_child(impl, inp, out)
             print(f"| {rows:,} | {label} | {fmt} | {seconds:.2f} | {rows / seconds:,.0f} | {comp:.2f} | "
-                  f"{seconds - comp:.2f} | {wall:.2f} | {rss:,.0f} |", flush=True)
+                  f"{seconds - comp:.2f} | {rss:,.0f} |", flush=True)
             out.unlink()
     print("# eval s: the eval call in a fresh process after loading the kernel; compute s: granmix.evaluate "
-          "alone on the same rows in one call (above 10^6 rows: the first 10^6, scaled); I/O s = eval - compute; "
-          "peak RSS = VmHWM of the whole process")
+          "alone on the same rows in one call, in the same process right after (above 10^6 rows: the first "
+          "10^6, scaled); I/O s = eval - compute; peak RSS = VmHWM of the process during the eval")
 
 
 def _cpu_name() -> str:
