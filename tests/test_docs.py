@@ -61,6 +61,7 @@ def shell_commands(path: Path):
     return cmds
 
 
+PROJECT_PYTHONS = {"python", "python3", ".venv/bin/python", ".venv/bin/python3"}
 COMMAND_WORDS = {"granmix", "python", "python3", "pip", "bash", "cd", "pytest", "mkdocs", "git"}
 
 
@@ -120,7 +121,9 @@ def test_command_references_exist(item):
             _check_granmix_usage(tokens[1:], f"{path.name}:{n}")
         elif Path(tokens[0]).name.startswith("python") and tokens[1:3] == ["-m", "granmix.cli"]:
             _check_granmix_usage(tokens[3:], f"{path.name}:{n}")
-        elif Path(tokens[0]).name.startswith("python") and len(tokens) > 1 and tokens[1].endswith(".py"):
+        elif tokens[0] in PROJECT_PYTHONS and len(tokens) > 1 and tokens[1].endswith(".py"):
+            # (a script run by another interpreter, e.g. a separate venv with a test-only
+            # package, cannot be imported here: only its path is checked)
             _check_script_options(tokens[1], [t for t in tokens[2:] if t.startswith("--")], f"{path.name}:{n}")
 
 
