@@ -18,6 +18,7 @@ LAYERS = {
     "granmix.kernel": 4,
     "granmix.api": 5,
     "granmix.figures": 6,
+    "granmix.io": 6,
     "granmix.cli": 7,
     "granmix.dsmc.cli": 7,
     "granmix.dsmc": 1,

@@ -63,7 +63,7 @@ def test_coefficients_json_matches_api(capsys):
         (["--x1", "0.2", "--alpha", "0.5", "--m2", "-1"], "invalid m2='-1': must be a finite number in (0, inf)"),
         (["--x1", "0.2"], "missing restitution coefficient(s): --alpha11, --alpha22, --alpha12 (or give --alpha)"),
         (["--x1", "0.2", "--alpha", "0.9", "--dimension", "4"],
-         "invalid --dimension=4: must be 2 (disks) or 3 (spheres)"),
+         "invalid --dimension=4: must be 2 or 3 (disks or spheres)"),
     ],
 )
 def test_bad_input_is_one_line_exit_2(args, message, capsys):

@@ -130,7 +130,7 @@ def test_onsager_table(capsys):
     rows = {row[0]: row for row in _table_rows(out)}
     assert set(rows) == set(ONSAGER_MEANINGS)
     r = granmix.evaluate(4, 1, 0.2, alpha=0.9)
-    c = onsager.phenomenological_coefficients(r)
+    c = granmix.api.onsager_coefficients(r)
     for key in ("L11", "L12", "L21", "L22", "L1q", "Lq1", "Lq2", "Lqq", "C_p", "C_p_prime"):
         assert rows[key][1] == f"{float(c[key]):.10g}", key
     for key in ("P", "Q", "R", "P_full", "R_full"):

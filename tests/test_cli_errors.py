@@ -19,7 +19,8 @@ from granmix.cli import main
 
 STATE = ["--mass-ratio", "4", "--size-ratio", "1", "--x1", "0.2", "--alpha", "0.9"]
 # DSMC arguments that keep an accidentally valid run tiny
-SMALL = ["--particles", "400", "--runs", "1", "--transient", "1", "--duration", "2", "--workers", "1"]
+SMALL = ["--mass-ratio", "2", "--size-ratio", "1", "--x1", "0.5", "--alpha", "0.9",
+         "--particles", "400", "--runs", "1", "--transient", "1", "--duration", "2", "--workers", "1"]
 
 CASES = [
     # root
@@ -59,11 +60,12 @@ CASES = [
     (["dsmc", "nosuch"], "nosuch"),
     (["dsmc", "--bogus"], "--bogus"),
     (["dsmc", "hcs", "--bogus"] + SMALL, "--bogus"),
-    (["dsmc", "hcs", "--alpha", "1.5"] + SMALL, "alpha"),
-    (["dsmc", "hcs", "--alpha", "abc"] + SMALL, "--alpha"),
-    (["dsmc", "hcs", "--x1", "1.2"] + SMALL, "x1"),
-    (["dsmc", "hcs", "--mass-ratio", "-4"] + SMALL, "mass_ratio"),
-    (["dsmc", "hcs", "--dimension", "4"] + SMALL, "dimension"),
+    (["dsmc", "hcs"] + SMALL + ["--alpha", "1.5"], "alpha"),
+    (["dsmc", "hcs"] + SMALL + ["--alpha", "abc"], "--alpha"),
+    (["dsmc", "hcs"] + SMALL + ["--x1", "1.2"], "x1"),
+    (["dsmc", "hcs"] + SMALL + ["--mass-ratio", "-4"], "mass_ratio"),
+    (["dsmc", "hcs"] + SMALL + ["--dimension", "4"], "dimension"),
+    (["dsmc", "hcs", "--particles", "400"], "--mass-ratio"),
     (["dsmc", "hcs"] + SMALL + ["--particles", "1"], "particles"),
     (["dsmc", "hcs"] + SMALL + ["--runs", "0"], "runs"),
     (["dsmc", "hcs"] + SMALL + ["--seed", "-1"], "seed"),
@@ -123,7 +125,8 @@ def _typer_vendors_click() -> bool:
 
 @pytest.mark.parametrize("hide_click", [False, True], ids=["click-installed", "click-absent"])
 @pytest.mark.parametrize("args", [["--bogus"], ["nosuch"], ["coefficients", "--bogus"],
-                                  ["dsmc", "hcs", "--alpha", "1.5"], ["eval", "x.csv"]])
+                                  ["dsmc", "hcs", "--mass-ratio", "2", "--size-ratio", "1", "--x1", "0.5",
+                                   "--alpha", "1.5"], ["eval", "x.csv"]])
 def test_console_script_with_and_without_click(hide_click, args, tmp_path):
     if hide_click and not _typer_vendors_click():
         pytest.skip("this typer depends on click: it cannot run without it")

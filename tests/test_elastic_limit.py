@@ -42,6 +42,9 @@ def _near_elastic(mu, om, x1, w, eps, **kw):
     return granmix.evaluate(mu, om, x1, a11, a22, a12, **kw)
 
 
+HIGHER_SONINE = ("a3_1", "a3_2", "a4_1", "a4_2", "a5_1", "a5_2")
+
+
 @pytest.mark.parametrize("cumulants", [True, False])
 @pytest.mark.parametrize("d", [3, 2])
 def test_inelastic_path_converges_linearly_to_the_elastic_values(d, cumulants):
@@ -56,8 +59,9 @@ def test_inelastic_path_converges_linearly_to_the_elastic_values(d, cumulants):
     for name in granmix.OUTPUT_NAMES[1:]:
         if name in SQRT_EPS:
             continue
-        if not cumulants and name in ("c1", "c2"):
-            assert all(np.all(r[name].values == 0) for r in near), name  # Maxwellian reference states
+        if (not cumulants and name in ("c1", "c2")) or name in HIGHER_SONINE:
+            # Maxwellian reference states; a3..a5 do not exist for hcs_order <= 1
+            assert all(np.all(r[name].values == 0) for r in near), name
             continue
         ref = e[name].values
         if name in ZERO:

@@ -549,18 +549,19 @@ def _one_line(exc) -> str:
 # ---- the driver ---------------------------------------------------------------------------
 
 
-def evaluate_table(infile, outfile, *, dimension: int = 3, cumulants: bool = True, equipartition: bool = False,
-                   chunk_rows: int = DEFAULT_CHUNK_ROWS,
-                   progress: Optional[Callable[[int, int, int], None]] = None) -> Summary:
+def evaluate_table(infile, outfile, *, model=None, chunk_rows: int = DEFAULT_CHUNK_ROWS,
+                   progress: Optional[Callable[[int, int, int], None]] = None, **approximation) -> Summary:
     """Evaluate every row of the table ``infile`` and write the results to ``outfile``.
 
     Parameters
     ----------
     infile, outfile : path-like
         Input and output tables; the formats follow the suffixes (see the module docstring).
-    dimension, cumulants, equipartition
-        The approximation, as in :func:`granmix.evaluate`; recorded in the output's
-        attributes (netCDF) or metadata (Parquet).
+    model, **approximation
+        The approximation, as in :func:`granmix.evaluate` (an
+        :class:`~granmix.models.Approximation`, a preset name, or the options ``dimension``,
+        ``sonine_order``, ``hcs_order``, ``hcs_closure``, ``cumulants``, ``equipartition``);
+        recorded in the output's attributes (netCDF) or metadata (Parquet).
     chunk_rows : int
         Rows read, evaluated and written at a time (memory is proportional to it).
     progress : callable, optional
@@ -588,9 +589,10 @@ def evaluate_table(infile, outfile, *, dimension: int = 3, cumulants: bool = Tru
     reader = _open_reader(infile, int(chunk_rows))
     plan = reader.plan
     summary = Summary(input_format=reader.fmt)
-    # evaluate one representative point first: a bad approximation argument fails here, once
-    probe = evaluate(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, dimension=dimension, cumulants=cumulants,
-                     equipartition=equipartition)
+    from .models import Approximation
+
+    approx = Approximation.resolve(model, **approximation)  # a bad approximation argument fails here, once
+    probe = evaluate(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, model=approx)
     attrs = dict(probe.attrs)
     attrs["history"] = f"granmix eval {infile.name}"
     writer = _open_writer(outfile, attrs)
@@ -612,7 +614,7 @@ def evaluate_table(infile, outfile, *, dimension: int = 3, cumulants: bool = Tru
                 col_note = f" (column {where})" if where != name else ""
                 summary.first_error = f"{infile}, data row {summary.rows + r + 1}{col_note}: {msg}"
             summary.invalid_rows += int(bad.sum())
-            res = evaluate(**values, dimension=dimension, cumulants=cumulants, equipartition=equipartition)
+            res = evaluate(**values, model=approx)
             out = {c: chunk[c] for c in plan.extras}
             out.update(echo if text_status else values)
             if text_status:

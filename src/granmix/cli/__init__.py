@@ -6,11 +6,9 @@ traceback.  The presentation layer only formats what :func:`granmix.evaluate` co
 
 from __future__ import annotations
 
-import csv
-import functools
-import inspect
 import json
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -36,7 +34,7 @@ _click_exc, _CLICK_ERRORS, _EXIT, _ABORT = _usage_exceptions()
 from .. import __version__
 from ..api import INPUT_NAMES, OUTPUT_META, OUTPUT_NAMES, evaluate
 from ..inputs import INPUT_SPECS, validate_scalar
-from .state import InputError, State, with_state_options
+from .state import InputError, State, approximation_model, with_approximation_options, with_state_options
 from .state import fail as _fail
 
 app = typer.Typer(
@@ -103,17 +101,16 @@ def coefficients(
 
 
 @app.command("eval")
+@with_approximation_options
 def eval_csv(
     infile: Path = typer.Argument(..., help="input table (CSV, netCDF .nc, Parquet .parquet) with columns "
                                             "mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12 (or alpha); "
                                             "optional m2, sigma2, n, T; other columns are passed through"),
     output: Path = typer.Option(..., "-o", "--output", help="output table, format by suffix: .csv, .nc, .parquet "
                                                            "(one row per input row, same order)"),
-    dimension: int = typer.Option(3, "--dimension", "-d", help="3 (spheres) or 2 (disks)"),
-    cumulants: bool = typer.Option(True, "--cumulants/--no-cumulants", help="include the HCS cumulants c_i"),
-    equipartition: bool = typer.Option(False, "--equipartition", help="force T1 = T2 (gamma = 1)"),
     chunk_rows: int = typer.Option(100_000, "--chunk-rows", help="rows per chunk (memory grows with it)"),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar on stderr"),
+    **approximation,
 ):
     """Batch evaluation of a table, streamed in chunks (granmix.io).
 
@@ -122,15 +119,13 @@ def eval_csv(
     """
     from .. import io
 
-    if dimension not in (2, 3):
-        _fail(f"invalid --dimension={dimension}: must be 2 (disks) or 3 (spheres)")
+    model = approximation_model(**approximation)
     if chunk_rows < 1:
         _fail(f"invalid --chunk-rows={chunk_rows}: must be an integer >= 1")
     bar, update = _progress_bar(enabled=not quiet)
     try:
         with bar:
-            summary = io.evaluate_table(infile, output, dimension=dimension, cumulants=cumulants,
-                                        equipartition=equipartition, chunk_rows=chunk_rows, progress=update)
+            summary = io.evaluate_table(infile, output, model=model, chunk_rows=chunk_rows, progress=update)
     except io.TableError as exc:
         _fail(str(exc))
     if summary.first_error is not None:

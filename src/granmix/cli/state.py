@@ -19,7 +19,8 @@ from ..api import evaluate
 from ..inputs import resolve_restitution, validate_scalar
 from ..models import MODELS, Approximation
 
-__all__ = ["InputError", "fail", "State", "state_inputs", "with_state_options"]
+__all__ = ["InputError", "fail", "State", "state_inputs", "with_state_options", "approximation_model",
+           "with_approximation_options"]
 
 
 class InputError(Exception):
@@ -48,19 +49,29 @@ _STATE_OPTIONS = (
 )
 
 
-def _state_parameters():
+def _input_parameters():
     P = inspect.Parameter
     params = []
     for name, default, flag, help_ in _STATE_OPTIONS:
         annotation = Optional[str] if default is None else str
         params.append(P(name, P.KEYWORD_ONLY, annotation=annotation,
                         default=typer.Option(default, flag, metavar="FLOAT", help=help_)))
-    params += [
+    return params
+
+
+def _approximation_parameters():
+    """The approximation options of every command that evaluates the theory."""
+    P = inspect.Parameter
+    return [
         P("model", P.KEYWORD_ONLY, annotation=Optional[str],
           default=typer.Option(None, "--model", metavar="NAME",
                                help="named approximation: " + ", ".join(MODELS) + " (default GMD06)")),
         P("dimension", P.KEYWORD_ONLY, annotation=Optional[int],
           default=typer.Option(None, "--dimension", "-d", help="3 (spheres, default) or 2 (disks)")),
+        P("sonine_order", P.KEYWORD_ONLY, annotation=Optional[int],
+          default=typer.Option(None, "--sonine-order", metavar="N",
+                               help="Chapman-Enskog truncation: N = 1..40 Sonine polynomials per species for "
+                                    "every flux (default: the GMD06 scheme)")),
         P("hcs_order", P.KEYWORD_ONLY, annotation=Optional[int],
           default=typer.Option(None, "--hcs-order",
                                help="HCS: 1 = cumulants c_i (default), 0 = Maxwellian, K = 2..4: Sonine "
@@ -69,17 +80,52 @@ def _state_parameters():
           default=typer.Option(None, "--hcs-closure", metavar="NAME",
                                help="closure of the HCS moment equations: linear, quadratic, full "
                                     "(default: linear for --hcs-order <= 1, else full)")),
-        P("sonine_order", P.KEYWORD_ONLY, annotation=Optional[int],
-          default=typer.Option(None, "--sonine-order", metavar="N",
-                               help="Chapman-Enskog truncation: N = 1..40 Sonine polynomials per species for "
-                                    "every flux (default: the GMD06 scheme)")),
         P("cumulants", P.KEYWORD_ONLY, annotation=Optional[bool],
           default=typer.Option(None, "--cumulants/--no-cumulants",
                                help="alias of --hcs-order 1/0 (include the HCS cumulants c_i)")),
         P("equipartition", P.KEYWORD_ONLY, annotation=bool,
           default=typer.Option(False, "--equipartition", help="force T1 = T2 (gamma = 1)")),
     ]
-    return params
+
+
+def _state_parameters():
+    return _input_parameters() + _approximation_parameters()
+
+
+_APPROXIMATION_NAMES = ("model", "dimension", "sonine_order", "hcs_order", "hcs_closure", "cumulants",
+                        "equipartition")
+_OPTION_OF = {name: "--" + name.replace("_", "-") for name in _APPROXIMATION_NAMES}
+
+
+def approximation_model(model=None, dimension=None, sonine_order=None, hcs_order=None, hcs_closure=None,
+                        cumulants=None, equipartition=False) -> Approximation:
+    """The :class:`~granmix.models.Approximation` of the command-line options; an invalid or
+    contradictory option is a one-line error naming the option (``--sonine-order``, ...)."""
+    try:
+        return Approximation.resolve(model, dimension=dimension, hcs_order=hcs_order, hcs_closure=hcs_closure,
+                                     sonine_order=sonine_order, cumulants=cumulants,
+                                     equipartition=equipartition or None)
+    except ValueError as exc:
+        message = str(exc)
+        for name, option in _OPTION_OF.items():
+            message = message.replace(f"invalid {name}=", f"invalid {option}=").replace(f" {name}=", f" {option}=")
+        fail(message)
+
+
+def with_approximation_options(fn):
+    """Give a command the approximation options (``--model``, ``--dimension``, ``--sonine-order``,
+    ``--hcs-order``, ``--hcs-closure``, ``--cumulants``, ``--equipartition``) in place of its
+    ``**approximation`` parameter; :func:`approximation_model` validates them."""
+    own = [p for p in inspect.signature(fn).parameters.values() if p.kind != inspect.Parameter.VAR_KEYWORD]
+    names = [p.name for p in _approximation_parameters()]
+
+    @functools.wraps(fn)
+    def command(**kwargs):
+        approximation = {k: kwargs.pop(k) for k in names}
+        return fn(**kwargs, **approximation)
+
+    command.__signature__ = inspect.Signature(own + _approximation_parameters())
+    return command
 
 
 @dataclass
@@ -126,11 +172,9 @@ def state_inputs(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, m
         alphas, names = resolve_restitution(alpha, alpha11, alpha22, alpha12, option_prefix="--")
         raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
         inputs = {k: validate_scalar(names.get(k, k), v, spec_name=k) for k, v in raw.items()}
-        approx = Approximation.resolve(model, dimension=dimension, hcs_order=hcs_order, hcs_closure=hcs_closure,
-                                       sonine_order=sonine_order, cumulants=cumulants,
-                                       equipartition=equipartition or None)
     except ValueError as exc:
         fail(str(exc))
+    approx = approximation_model(model, dimension, sonine_order, hcs_order, hcs_closure, cumulants, equipartition)
     return State(inputs, approx)
 
 

@@ -59,25 +59,26 @@ class HCSState(NamedTuple):
     r""":math:`\partial c_1/\partial x_1`."""
     dc2: float
     r""":math:`\partial c_2/\partial x_1`."""
-    a3_1: float
-    r"""Sonine coefficient :math:`a_{3,1}` (HCS order :math:`K \ge 2`; 0 below)."""
-    a3_2: float
+    a3_1: float = 0.0
+    r"""Sonine coefficient :math:`a_{3,1}` (HCS order :math:`K \ge 2`; 0 below; this and the
+    following fields default to 0 when built from Python)."""
+    a3_2: float = 0.0
     r""":math:`a_{3,2}`."""
-    a4_1: float
+    a4_1: float = 0.0
     r""":math:`a_{4,1}` (:math:`K \ge 3`)."""
-    a4_2: float
+    a4_2: float = 0.0
     r""":math:`a_{4,2}`."""
-    a5_1: float
+    a5_1: float = 0.0
     r""":math:`a_{5,1}` (:math:`K \ge 4`)."""
-    a5_2: float
+    a5_2: float = 0.0
     r""":math:`a_{5,2}`."""
-    da3_1: float
+    da3_1: float = 0.0
     r""":math:`\partial a_{3,1}/\partial x_1`."""
-    da3_2: float
-    da4_1: float
-    da4_2: float
-    da5_1: float
-    da5_2: float
+    da3_2: float = 0.0
+    da4_1: float = 0.0
+    da4_2: float = 0.0
+    da5_1: float = 0.0
+    da5_2: float = 0.0
 
 
 class CollisionFrequencies(NamedTuple):
