@@ -57,7 +57,7 @@ So at α = 1: η*(N=1) = 1, κ*(N=2) = 1, μ* = 0.
 Mapping to granmix (mechanically equivalent species, x1 arbitrary)
 ------------------------------------------------------------------
 granmix's heat flow J_q = q − ((d+2)/2) T Σ_i j_i/m_i = −κ ∇T − L_p ∇p + (ρp/(m1 m2 n²)) κ_T j_1, and
-q = −T² D'' ∇x1 − L ∇p − λ ∇T + …; for equivalent species κ_T = D'' = 0 and Σ_i j_i/m_i = (j1+j2)/m = 0,
+q = −T² D'' ∇x1 − L ∇p − λ ∇T (GMD06 (2.2)); for equivalent species κ_T = D'' = 0 and Σ_i j_i/m_i = (j1+j2)/m = 0,
 so q = J_q = −κ∇T − L_p(n∇T + T∇n) (p = nT): the one-component BDKS coefficients are
 
     κ_BDKS = κ + n L_p  (granmix ``kappa_bar``),   μ_BDKS = T L_p,   η_BDKS = η (granmix ``eta``).
@@ -70,6 +70,15 @@ Lp_star = −(2/(d+2))(m1+m2) ν0 L_p/T = −(8√π/(d+2)) L_p (v0 = 2, ν0 = 2
 Counting: granmix ``sonine_order=N`` has N polynomials in every vector and tensor function, like N here;
 its N = 1 gives no conduction for equivalent species and N = 2 is GMD06's (= BDKS's) heat flux, while
 its η at N = 1 is BDKS's η.
+
+Validation (tests/tools/test_one_component_sonine.py): η at N = 1 and κ, μ at N = 2 are BDKS's
+first-Sonine closed forms as exact identities in α (d = 2, 3, with and without c); elastic N = 2, 3 are
+the exact Chapman–Cowling rationals (d = 3); the collision elements agree with a deterministic
+quadrature; the momentum rows vanish; the −ζT∂_T terms obey the Laguerre identities
+(T∂_T)[f_M V L_l] = (l+1) f_M V (L_l − L_{l+1}), tensor (l+2)L_l − (l+1)L_{l+1}.
+
+Cost: N = 3 takes ~20 s CPU per dimension (the collision elements, disk-cached by tools/derive/cache.py
+with this file's hash in the key), N = 4 a few minutes.
 
 Run:  python tools/derive/one_component_sonine.py [--out tests/reference/one_component_sonine.csv]
 """
