@@ -80,3 +80,27 @@ def test_batch_never_dies_and_flags_breakdown(opts):
     assert texts[-1] == "invalid_input" and np.isnan(float(r.D[-1]))
     assert texts[4] == "ok" and texts[5] == "ok"
     assert "hcs_untrusted" in texts[0] or "gamma_unsolved" in texts[0]
+
+
+def _one_component_rows():
+    import csv
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "reference" / "one_component_sonine.csv"
+    rows = list(csv.reader(line for line in open(path) if not line.startswith("#")))
+    return [dict(zip(rows[0], r)) for r in rows[1:]]
+
+
+@pytest.mark.parametrize("row", _one_component_rows(),
+                         ids=lambda r: f"d{r['dimension']}-N{r['N']}-{r['hcs']}-a{r['alpha']}")
+def test_equivalent_species_are_the_one_component_gas_at_the_same_order(row):
+    """Mechanically equivalent species (any x1) at Sonine order N = the single granular gas at
+    order N: eta, kappa + n L_p (BDKS kappa), T L_p (BDKS mu), kappa, from the independent
+    sympy derivation tools/derive/one_component_sonine.py (reference) -- 1e-10."""
+    d, N, al = int(row["dimension"]), int(row["N"]), float(row["alpha"])
+    r = granmix.evaluate(1.0, 1.0, 0.3, alpha=al, dimension=d, sonine_order=N,
+                         hcs_order=1 if row["hcs"] == "linear_c" else 0)
+    for key in ("eta", "kappa_bar", "L_p", "kappa"):
+        ref = float(row[key])
+        assert float(r[key]) == pytest.approx(ref, rel=1e-10, abs=1e-13), key
+    assert float(r["c1"]) == pytest.approx(float(row["c"]), rel=1e-12, abs=1e-15)
