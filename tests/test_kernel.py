@@ -37,7 +37,11 @@ def test_stages_are_the_records_behind_every_output(opts):
     r = granmix.evaluate(**STATE, **UNITS, **opts)
     assert s["status"] == int(r["status"]) and s["model"] == r.attrs["model"]
     for name, record, field, *_ in K.OUTPUT_TABLE:
-        assert s[record][field] == pytest.approx(float(r[name]), rel=1e-14, abs=1e-300), name
+        # the Onsager measures are differences of O(1) reduced products: the fused batch kernel
+        # and the stage-by-stage calls are compiled separately and may differ in the last bits
+        # of those products (not of the difference)
+        floor = 1e-15 if name in ("P", "Q", "R", "P_full", "R_full") else 1e-300
+        assert s[record][field] == pytest.approx(float(r[name]), rel=1e-14, abs=floor), name
     if Approximation.resolve(**opts).uses_sonine_solver:
         return
     # the GMD06 intermediates are the pieces of the transport record

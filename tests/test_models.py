@@ -95,8 +95,8 @@ def test_cli_model_options(capsys):
     assert data["approximation"]["model"] == "GMD06, Maxwellian-HCS, d=3" and data["approximation"]["cumulants"] is False
     code, out2, _ = run(CLI_STATE + ["--model", "GMD06-Maxwellian"], capsys)
     assert json.loads(out2)["outputs"] == data["outputs"]
-    for extra, fragment in ((["--hcs-order", "0", "--cumulants"], "cumulants=True contradicts hcs_order=0"),
-                            (["--sonine-order", "41"], "invalid sonine_order=41: must be an integer in [1, 40]"),
-                            (["--model", "nope"], "invalid model='nope'")):
+    for extra, fragment in ((["--hcs-order", "0", "--cumulants"], "--cumulants contradicts --hcs-order=0"),
+                            (["--sonine-order", "41"], "invalid --sonine-order=41: must be an integer in [1, 40]"),
+                            (["--model", "nope"], "invalid --model='nope'")):
         code, out, err = run(CLI_STATE + extra, capsys)
         assert code == 2 and out == "" and err.count("\n") == 1 and fragment in err, (extra, err)

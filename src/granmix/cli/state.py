@@ -106,10 +106,13 @@ def approximation_model(model=None, dimension=None, sonine_order=None, hcs_order
                                      sonine_order=sonine_order, cumulants=cumulants,
                                      equipartition=equipartition or None)
     except ValueError as exc:
-        message = str(exc)
+        message = " " + str(exc)
+        for given, option in (("cumulants=True", "--cumulants"), ("cumulants=False", "--no-cumulants"),
+                              ("equipartition=True", "--equipartition")):
+            message = message.replace(f" {given} ", f" {option} ")
         for name, option in _OPTION_OF.items():
             message = message.replace(f"invalid {name}=", f"invalid {option}=").replace(f" {name}=", f" {option}=")
-        fail(message)
+        fail(message[1:])
 
 
 def with_approximation_options(fn):
