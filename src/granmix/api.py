@@ -11,9 +11,12 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+import dataclasses
+
 from . import inputs
 from . import status as st
-from .inputs import INPUT_SPECS, State
+from .analyses import truncation
+from .inputs import INPUT_SPECS, State, check_bool
 from .models import Approximation
 from . import kernel as _kernel
 
@@ -48,6 +51,7 @@ def evaluate(
     cumulants=None,
     equipartition=None,
     errors: str = "flag",
+    truncation_error: bool = False,
 ) -> xr.Dataset:
     r"""Temperature ratio, cooling rate and every Navier–Stokes transport coefficient.
 
@@ -97,6 +101,12 @@ def evaluate(
         (default): invalid points get NaN outputs and status ``invalid_input``, the rest is
         computed.  ``"raise"``: :class:`ValueError` naming the first invalid parameter, its
         value (and index, for arrays) and its valid range.
+    truncation_error : bool
+        With ``sonine_order=N >= 2``: also evaluate order ``N - 1`` and add, for every
+        transport coefficient ``X`` (:data:`granmix.analyses.truncation.ESTIMATED`), the
+        estimate ``X_truncation`` = :math:`|X_N - X_{N-1}|` (same units; NaN for the heat-flux
+        coefficients at ``N = 2``), and the status flag ``sonine_unconverged`` where D, eta,
+        lambda or kappa change by more than 1 %.  Costs about twice the evaluation.
 
     Returns
     -------
@@ -122,6 +132,9 @@ def evaluate(
     """
     approx = Approximation.resolve(model, dimension=dimension, sonine_order=sonine_order, hcs_order=hcs_order,
                                    hcs_closure=hcs_closure, cumulants=cumulants, equipartition=equipartition)
+    if check_bool("truncation_error", truncation_error) and (approx.sonine_order or 0) < 2:
+        raise ValueError(f"truncation_error=True needs sonine_order >= 2 (got sonine_order={approx.sonine_order!r};"
+                         " the estimate is the change from order N - 1)")
     alphas, names = inputs.resolve_restitution(alpha, alpha11, alpha22, alpha12)
     raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
     batch = inputs.prepare(raw, names, errors)
@@ -130,7 +143,9 @@ def evaluate(
     npts = columns[0].shape[0]
     out = np.empty((npts, len(_kernel.OUTPUTS)), dtype=float)
     code = np.empty(npts, dtype=np.int64)
-    _kernel.run_batch(approx, columns, np.ascontiguousarray(batch.valid).reshape(-1), out, code)
+    valid = np.ascontiguousarray(batch.valid).reshape(-1)
+    _kernel.run_batch(approx, columns, valid, out, code)
+    extra = _truncation_errors(approx, columns, valid, out, code) if truncation_error else {}
 
     data_vars = {}
     code_arr = code.reshape(shape)
@@ -140,6 +155,11 @@ def evaluate(
         long_name, units, ref = OUTPUT_META[name]
         data_vars[name] = (dims, out[:, k].reshape(shape), {"long_name": long_name, "units": units,
                                                            "reference": ref, "model": approx.name})
+    for name, values in extra.items():
+        long_name, units, ref = OUTPUT_META[name[:-len("_truncation")]]
+        data_vars[name] = (dims, values.reshape(shape), {
+            "long_name": f"Sonine truncation-error estimate |X_N - X_(N-1)| of {name[:-len('_truncation')]}",
+            "units": units, "reference": "granmix.analyses.truncation", "model": approx.name})
     for name in INPUT_NAMES:
         arr = batch.arrays[name]
         data_vars["input_" + name] = (dims, arr, {"long_name": f"input {name}",
@@ -148,6 +168,21 @@ def evaluate(
     attrs["source"] = ("granmix: Garzó, Montanero & Dufty, Phys. Fluids 18, 083305 (2006) "
                        "and docs/theory.md")
     return xr.Dataset(data_vars, coords=coords, attrs=attrs)
+
+
+def _truncation_errors(approx, columns, valid, out, code) -> dict:
+    """Order ``N - 1`` beside ``N``: the truncation estimates; sets ``sonine_unconverged`` in ``code``."""
+    order = approx.sonine_order
+    previous = dataclasses.replace(approx, sonine_order=order - 1)
+    out_prev = np.empty_like(out)
+    code_prev = np.empty_like(code)
+    _kernel.run_batch(previous, columns, valid, out_prev, code_prev)
+    index = {name: k for k, name in enumerate(_kernel.OUTPUTS)}
+    values = {name: out[:, index[name]] for name in truncation.ESTIMATED}
+    errors = {name: truncation.truncation_error(name, out[:, index[name]], out_prev[:, index[name]], order)
+              for name in truncation.ESTIMATED}
+    code |= np.where(truncation.unconverged(values, errors, order), st.SONINE_UNCONVERGED, 0).astype(code.dtype)
+    return {name + "_truncation": err for name, err in errors.items()}
 
 
 def onsager_coefficients(result) -> xr.Dataset:

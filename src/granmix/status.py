@@ -19,11 +19,15 @@ INVALID_INPUT = 1
 GAMMA_UNSOLVED = 2
 """No root of zeta1* = zeta2* was found (outputs are NaN)."""
 DIFFUSION_SINGULAR = 4
-"""nu* - zeta*/2 <= 0 or nu* - 3 zeta*/2 + zeta*^2/(2 nu*) <= 0: mass-flux Sonine breakdown."""
+"""GMD06 scheme: nu* - zeta*/2 <= 0 or nu* - 3 zeta*/2 + zeta*^2/(2 nu*) <= 0.  Order N: the
+determinant of the mass-flux system has the opposite sign to that of its collision part (a
+coefficient has passed through infinity), or an output is not finite."""
 HEAT_SINGULAR = 8
-"""A 2x2 block determinant of the 6x6 heat-flux system (or nu_ii - 3 zeta*/2) is <= 0."""
+"""GMD06 scheme: a 2x2 block determinant of the 6x6 heat-flux system (or nu_ii - 3 zeta*/2) is
+<= 0.  Order N: a heat-flux determinant has the opposite sign to that of its collision part."""
 VISCOSITY_SINGULAR = 16
-"""The determinant of the viscosity system (or lambda_ii - zeta*/2) is <= 0."""
+"""GMD06 scheme: the determinant of the viscosity system (or lambda_ii - zeta*/2) is <= 0.
+Order N: the viscosity determinant has the opposite sign to that of its collision part."""
 D_NONPOSITIVE = 32
 """Mutual diffusion coefficient D <= 0."""
 KAPPA_NONPOSITIVE = 64
@@ -47,6 +51,10 @@ HCS_UNTRUSTED = 4096
 not a small correction), or the HCS equations of order K >= 2 (or a nonlinear closure) have no
 root reached from the first-Sonine one or by continuation from the elastic limit (then the
 outputs are NaN and gamma_unsolved is set too)."""
+SONINE_UNCONVERGED = 8192
+"""Set only with ``evaluate(..., truncation_error=True)``: one of D, eta, lambda, kappa changes
+by more than 1 % from Sonine order N - 1 to N (granmix.analyses.truncation); the Sonine series
+has not converged there (at strong dissipation it is asymptotic, docs/theory.md 13.4)."""
 
 FLAGS: dict[str, int] = {
     "invalid_input": INVALID_INPUT,
@@ -62,6 +70,7 @@ FLAGS: dict[str, int] = {
     "nonfinite": NONFINITE,
     "stability_unbounded": STABILITY_UNBOUNDED,
     "hcs_untrusted": HCS_UNTRUSTED,
+    "sonine_unconverged": SONINE_UNCONVERGED,
 }
 
 

@@ -104,3 +104,56 @@ def test_equivalent_species_are_the_one_component_gas_at_the_same_order(row):
         ref = float(row[key])
         assert float(r[key]) == pytest.approx(ref, rel=1e-10, abs=1e-13), key
     assert float(r["c1"]) == pytest.approx(float(row["c"]), rel=1e-12, abs=1e-15)
+
+
+# ---- truncation-error estimates (granmix.analyses.truncation) ------------------------------------
+
+
+def _reference_rows(d, hcs, alpha):
+    rows = {int(r["N"]): r for r in _one_component_rows()
+            if int(r["dimension"]) == d and r["hcs"] == hcs and float(r["alpha"]) == alpha}
+    assert sorted(rows) == [1, 2, 3]
+    return rows
+
+
+@pytest.mark.parametrize("d", [3, 2])
+def test_truncation_estimate_is_the_change_between_reference_orders(d):
+    """At N = 3 the estimate of eta and kappa + n L_p is |X_3 - X_2| of the independent one-component
+    sympy Galerkin solution (tools/derive/one_component_sonine.py, reference) -- and at alpha = 0.5
+    the heat-flux change is large enough to flag the point (the first Sonine kappa is far from
+    converged at strong dissipation; Montanero, Santos & Garzo, Physica A 376, 75 (2007))."""
+    rows = _reference_rows(d, "linear_c", 0.5)
+    r = granmix.evaluate(1.0, 1.0, 0.3, alpha=0.5, dimension=d, sonine_order=3, truncation_error=True)
+    for key in ("eta", "kappa_bar"):
+        ref = abs(float(rows[3][key]) - float(rows[2][key]))
+        assert float(r[key + "_truncation"]) == pytest.approx(ref, rel=1e-8, abs=1e-13), key
+    assert abs(float(rows[3]["kappa_bar"]) - float(rows[2]["kappa_bar"])) > 0.05 * float(rows[3]["kappa_bar"])
+    assert "sonine_unconverged" in str(r["status_text"].values)
+    # heat-flux coefficients have no estimate at N = 2 (no heat flux at N = 1); eta has one
+    r2 = granmix.evaluate(1.0, 1.0, 0.3, alpha=0.5, dimension=d, sonine_order=2, truncation_error=True)
+    assert np.isnan(float(r2["lambda_truncation"])) and np.isnan(float(r2["kappa_truncation"]))
+    ref = abs(float(rows[2]["eta"]) - float(rows[1]["eta"]))
+    assert float(r2["eta_truncation"]) == pytest.approx(ref, rel=1e-8)
+
+
+def test_truncation_estimate_bounds_the_error_where_the_series_converges():
+    """Elastic mixture (geometric convergence): at N = 4 and 6 the estimate is larger than the
+    actual error against N = 12 (independent: a separate, higher-order solve); at N = 6 it is
+    below 1e-3 relative for D, eta, lambda, kappa, D', and the point is not flagged."""
+    state = dict(mass_ratio=4.0, size_ratio=1.5, x1=0.2, alpha=1.0)
+    conv = granmix.evaluate(**state, sonine_order=12)
+    for order in (4, 6):
+        r = granmix.evaluate(**state, sonine_order=order, truncation_error=True)
+        assert int(r["status"]) == 0
+        for key in ("D", "eta", "lambda", "kappa", "Dprime"):
+            err, est = abs(float(r[key]) - float(conv[key])), float(r[key + "_truncation"])
+            assert err < est, (order, key)
+            if order == 6:
+                assert est < 1e-3 * abs(float(r[key])), key
+
+
+def test_truncation_error_needs_an_order():
+    with pytest.raises(ValueError, match="truncation_error=True needs sonine_order >= 2"):
+        granmix.evaluate(1.0, 1.0, 0.3, alpha=0.9, truncation_error=True)
+    with pytest.raises(ValueError, match="truncation_error"):
+        granmix.evaluate(1.0, 1.0, 0.3, alpha=0.9, sonine_order=3, truncation_error="yes")

@@ -76,13 +76,20 @@ def _fmt(v: float) -> str:
 def coefficients(
     state: State,
     as_json: bool = typer.Option(False, "--json", help="print JSON instead of a table"),
+    truncation_error: bool = typer.Option(False, "--truncation-error",
+                                          help="with --sonine-order N >= 2: also |X_N - X_(N-1)| of every transport "
+                                               "coefficient (JSON key 'truncation', table column)"),
 ):
     """All outputs for one state point (HCS, transport coefficients, Onsager P, Q, R, stability)."""
-    r = state.evaluate()
+    r = state.evaluate(truncation_error=truncation_error)
     status_text = str(r["status_text"].values)
     values = {name: float(r[name]) for name in OUTPUT_NAMES if name != "status"}
+    errors = {name: float(r[name + "_truncation"]) for name in values if name + "_truncation" in r}
     if as_json:
-        payload = state.payload(r, outputs={k: (v if math.isfinite(v) else None) for k, v in values.items()})
+        fields = {"outputs": {k: (v if math.isfinite(v) else None) for k, v in values.items()}}
+        if truncation_error:
+            fields["truncation"] = {k: (v if math.isfinite(v) else None) for k, v in errors.items()}
+        payload = state.payload(r, **fields)
         typer.echo(json.dumps(payload, indent=2))
         return
     from rich.console import Console
@@ -91,12 +98,16 @@ def coefficients(
     table = Table(title=state.title(), title_justify="left")
     table.add_column("output")
     table.add_column("value", justify="right")
+    if truncation_error:
+        table.add_column("|X_N - X_(N-1)|", justify="right")
     table.add_column("meaning")
     table.add_column("units")
-    table.add_row("status", status_text, "per-point status ('ok' or flags)", "")
+    extra = [""] if truncation_error else []
+    table.add_row("status", status_text, *extra, "per-point status ('ok' or flags)", "")
     for k, v in values.items():
         long_name, units, _ = OUTPUT_META[k]
-        table.add_row(k, _fmt(v), long_name, units)
+        extra = [_fmt(errors[k]) if k in errors else ""] if truncation_error else []
+        table.add_row(k, _fmt(v), *extra, long_name, units)
     Console(width=140).print(table)
 
 

@@ -142,8 +142,10 @@ class State:
     def dimension(self) -> int:
         return self.model.dimension
 
-    def evaluate(self):
-        return evaluate(**self.inputs, model=self.model, errors="raise")
+    def evaluate(self, truncation_error: bool = False):
+        if truncation_error and (self.model.sonine_order or 0) < 2:
+            fail("--truncation-error needs --sonine-order >= 2 (the estimate is the change from order N - 1)")
+        return evaluate(**self.inputs, model=self.model, errors="raise", truncation_error=truncation_error)
 
     def approximation(self) -> dict:
         m = self.model
