@@ -23,7 +23,8 @@ def _states(k, elastic=False):
 
 
 def _gradients(k, d):
-    return {g: RNG.normal(size=(k, d)) for g in ("grad_x1", "grad_p", "grad_T")} | {"grad_u": RNG.normal(size=(k, d, d))}
+    grads = {g: RNG.normal(size=(k, d)) for g in ("grad_x1", "grad_p", "grad_T")}
+    return grads | {"grad_u": RNG.normal(size=(k, d, d))}
 
 
 def _scale(f, key):

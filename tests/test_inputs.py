@@ -17,7 +17,8 @@ def test_restitution_rule():
     assert vals == {"alpha11": 0.7, "alpha22": 0.8, "alpha12": 0.9} and names["alpha22"] == "alpha22"
     with pytest.raises(ValueError, match="give either alpha or alpha11/alpha22/alpha12, not both"):
         inputs.resolve_restitution(alpha=0.7, alpha12=0.9)
-    with pytest.raises(ValueError, match=r"missing restitution coefficient\(s\): --alpha11, --alpha12 \(or give --alpha\)"):
+    with pytest.raises(ValueError,
+                       match=r"missing restitution coefficient\(s\): --alpha11, --alpha12 \(or give --alpha\)"):
         inputs.resolve_restitution(alpha22=0.9, option_prefix="--")
 
 
@@ -41,7 +42,8 @@ def test_booleans_are_invalid_in_arrays_too():
 def test_prepare_reports_the_first_invalid_parameter_in_input_order():
     vals = dict(mass_ratio=1.0, size_ratio=[1.0, 2.0, -3.0], x1=[0.5, 2.0, 0.5], alpha11=0.9, alpha22=0.9,
                 alpha12=0.9, m2=1.0, sigma2=1.0, n=1.0, T=1.0)
-    with pytest.raises(ValueError, match=r"^invalid size_ratio=-3.0 at index \(2,\): must be a finite number in \(0, inf\)$"):
+    with pytest.raises(ValueError,
+                       match=r"^invalid size_ratio=-3.0 at index \(2,\): must be a finite number in \(0, inf\)$"):
         inputs.prepare(vals, errors="raise")
     b = inputs.prepare(vals)
     assert b.valid.tolist() == [True, False, False] and b.shape == (3,) and b.dims == ("point",)

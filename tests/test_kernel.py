@@ -102,7 +102,8 @@ def test_reduced_forms_equal_the_dimensional_definitions(d, cumulants):
     rng = np.random.default_rng(12)
     k = 40
     r = granmix.evaluate(10 ** rng.uniform(-1.5, 1.5, k), 10 ** rng.uniform(-0.5, 0.5, k), rng.uniform(0.05, 0.95, k),
-                         *rng.uniform(0.4, 1.0, (3, k)), m2=10 ** rng.uniform(-2, 2, k), sigma2=10 ** rng.uniform(-2, 2, k),
+                         *rng.uniform(0.4, 1.0, (3, k)), m2=10 ** rng.uniform(-2, 2, k),
+                         sigma2=10 ** rng.uniform(-2, 2, k),
                          n=10 ** rng.uniform(-2, 2, k), T=10 ** rng.uniform(-2, 2, k), dimension=d, cumulants=cumulants)
     ref = _dimensional_reference(r, d)
     for key, value in ref.items():
@@ -144,7 +145,7 @@ def test_reduced_outputs_do_not_depend_on_the_unit_system(units, cumulants):
         np.testing.assert_array_equal(ext[name].values, one[name].values, err_msg=name)
     # dimensional outputs: the unit factor times the same reduced coefficient, finite where representable
     mu, s12 = 4.0, 0.5 * (1.5 + 1) * units.get("sigma2", 1.0)
-    m2, n, T = units.get("m2", 1.0), units.get("n", 1.0), units.get("T", 1.0)
+    m2, _n, T = units.get("m2", 1.0), units.get("n", 1.0), units.get("T", 1.0)
     log_v0 = 0.5 * (math.log(2 * (1 + mu) / mu) + math.log(T) - math.log(m2))
     log_eta_unit = math.log(T) - 0.5 * math.log(math.pi) - log_v0 - 2 * math.log(s12)  # log(n T/nu0)
     eta_k = one["eta"].values * math.sqrt(math.pi) * math.sqrt(2 * (1 + mu) / mu) * (0.5 * 2.5) ** 2

@@ -92,7 +92,8 @@ def test_cli_model_options(capsys):
     code, out, err = run(CLI_STATE + ["--hcs-order", "0"], capsys)
     assert code == 0, err
     data = json.loads(out)
-    assert data["approximation"]["model"] == "GMD06, Maxwellian-HCS, d=3" and data["approximation"]["cumulants"] is False
+    assert data["approximation"]["model"] == "GMD06, Maxwellian-HCS, d=3"
+    assert data["approximation"]["cumulants"] is False
     code, out2, _ = run(CLI_STATE + ["--model", "GMD06-Maxwellian"], capsys)
     assert json.loads(out2)["outputs"] == data["outputs"]
     for extra, fragment in ((["--hcs-order", "0", "--cumulants"], "--cumulants contradicts --hcs-order=0"),

@@ -163,5 +163,6 @@ def test_explicit_forms_on_physical_states():
 
 def test_heat_flux_solve_broadcasts():
     nu = np.linspace(1, 2, 5)
-    out = heat_flux_solve(SpeciesMatrix(nu, -0.1, -0.2, nu[::-1]), 0.1, 0.05, HeatSources(1.0, 0.0, 0.0, 0.0, -1.0, -1.0))
+    out = heat_flux_solve(SpeciesMatrix(nu, -0.1, -0.2, nu[::-1]), 0.1, 0.05,
+                          HeatSources(1.0, 0.0, 0.0, 0.0, -1.0, -1.0))
     assert all(np.shape(o) == (5,) for o in out)

@@ -111,7 +111,7 @@ _ARGS = ("hcs", "transport", "reduced", "dimensional", "analyses")
 
 def _fill(out, hcs, transport, reduced, dimensional, analyses):
     """Copy the outputs from the stage records into ``out`` (compiled: see :func:`_fill_impl`)."""
-    for k, (name, record, field, *_) in enumerate(OUTPUT_TABLE):
+    for k, (_name, record, field, *_) in enumerate(OUTPUT_TABLE):
         out[k] = getattr(locals()[record], field)
 
 

@@ -31,6 +31,8 @@ An :class:`Approximation` has four fields:
 Named presets (:data:`MODELS`) fix the scheme and the HCS order; ``dimension`` and
 ``equipartition`` are chosen separately.
 
+The default reproduces [GMD06]_.
+
 >>> m = Approximation()
 >>> m.name
 'GMD06, cumulant-HCS, d=3'

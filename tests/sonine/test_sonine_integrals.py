@@ -98,8 +98,10 @@ def _engine_values(d, k, l, m, a1v, a2v, w1v):
     P2 = sp.expand(lag(m, al - 1, y2))
     P1 = sp.expand(lag(m, al - 1, y1))
     ints = {
-        "VL": (E.V1 @ E.V1P) * lag(l, al, y1) * lag(k, al, y1p) * P2 - (E.V1 @ E.V1) * lag(l, al, y1) * lag(k, al, y1) * P2,
-        "VM": (E.V2 @ E.V1P) * lag(l, al, y2) * lag(k, al, y1p) * P1 - (E.V2 @ E.V1) * lag(l, al, y2) * lag(k, al, y1) * P1,
+        "VL": ((E.V1 @ E.V1P) * lag(l, al, y1) * lag(k, al, y1p)
+               - (E.V1 @ E.V1) * lag(l, al, y1) * lag(k, al, y1)) * P2,
+        "VM": ((E.V2 @ E.V1P) * lag(l, al, y2) * lag(k, al, y1p)
+               - (E.V2 @ E.V1) * lag(l, al, y2) * lag(k, al, y1)) * P1,
         "TL": (E.traceless_contract(E.V1, E.V1P, d) * lag(l, al + 1, y1) * lag(k, al + 1, y1p)
                - E.traceless_contract(E.V1, E.V1, d) * lag(l, al + 1, y1) * lag(k, al + 1, y1)) * P2,
         "TM": (E.traceless_contract(E.V2, E.V1P, d) * lag(l, al + 1, y2) * lag(k, al + 1, y1p)
@@ -180,7 +182,6 @@ def test_closed_forms_equal_quadrature(d):
 # ------------------------------------------------------------- physics of the matrices
 def _matrices(d, N, M, x1, theta, alpha, aref, use_cf=True):
     x = np.array([x1, 1 - x1])
-    mu12 = 1.0 / (1.0 + theta[1] / theta[0])  # any value; only used through mu_ji below
     mu_ji = np.array([0.3, 0.7])
     cf = CF.dense_table(d, N, M) if use_cf else (np.zeros((0, 0)), 0, 0)
     return collision_matrices(float(d), N, M, x, np.asarray(theta, float), np.array([1.3, 0.8]),

@@ -139,11 +139,12 @@ def test_time_derivative_terms_follow_the_laguerre_identities(d):
     s L_l + (l+2)L_l − (l+1)L_{l+1} (tensor, a = d/2+1), s = T∂_T ln P (−3/2 for A and C, −1/2 for B);
     here computed by sympy differentiation of the dimensional trial functions."""
     y = O.y
-    for resp, s, a, r in (("A", sp.Rational(-3, 2), sp.Rational(d, 2), 1), ("B", sp.Rational(-1, 2), sp.Rational(d, 2), 1),
+    for resp, s, a, r in (("A", sp.Rational(-3, 2), sp.Rational(d, 2), 1),
+                          ("B", sp.Rational(-1, 2), sp.Rational(d, 2), 1),
                           ("C", sp.Rational(-3, 2), sp.Rational(d, 2) + 1, 2)):
         for l in range(3):
             P = O.PREFACTOR[resp]().subs({O.n: 1, O.sig: 1, O.m: 1})
-            L = lambda k: O.laguerre(k, a, y)  # noqa: E731
+            L = lambda k, a=a: O.laguerre(k, a, y)  # noqa: E731
             expect = s * L(l) + (l + r) * L(l) - (l + 1) * L(l + 1)
             got = sp.expand(O._time_radial(resp, l, d) / P)
             got = sp.expand(sp.powsimp(got.subs({O.n: 1, O.sig: 1, O.m: 1}), force=True))
@@ -178,7 +179,8 @@ def test_collision_elements_against_quadrature(d):
             return _np_laguerre(la, par, dot(a, a)) * _np_laguerre(lb, par, dot(b, b)) * contract(a, b)
 
         def f(v1, v2, s, v1p, v2p):
-            return -((psi(v1p, v2, k, l) - psi(v1, v2, k, l)) * W(v1) + (psi(v1p, v1, k, l) - psi(v1, v1, k, l)) * W(v2))
+            return -((psi(v1p, v2, k, l) - psi(v1, v2, k, l)) * W(v1)
+                     + (psi(v1p, v1, k, l) - psi(v1, v1, k, l)) * W(v2))
         return f
 
     cases = [("vector", 1, 2), ("vector", 2, 1), ("tensor", 0, 1), ("tensor", 2, 1)]
@@ -212,9 +214,10 @@ def test_elastic_units_are_chapman_cowling():
     """η(N=1) = (5/16)(mT/π)^{1/2}/σ², κ(N=2) = (75/64)(T/(πm))^{1/2}/σ² (d = 3); disks
     η = (1/2)(mT/π)^{1/2}/σ, κ = 2 (T/(πm))^{1/2}/σ (units m = σ = n = T = 1)."""
     for d, eta, kap in ((3, 5 / 16, 75 / 64), (2, 1 / 2, 2.0)):
-        assert float(O.granmix_units(O.coefficients(1, d, 1), d)["eta"]) == pytest.approx(eta / math.sqrt(math.pi), rel=1e-15)
-        assert float(O.granmix_units(O.coefficients(1, d, 2), d)["kappa_bar"]) == pytest.approx(kap / math.sqrt(math.pi),
-                                                                                               rel=1e-15)
+        eta_1 = float(O.granmix_units(O.coefficients(1, d, 1), d)["eta"])
+        kappa_bar_2 = float(O.granmix_units(O.coefficients(1, d, 2), d)["kappa_bar"])
+        assert eta_1 == pytest.approx(eta / math.sqrt(math.pi), rel=1e-15)
+        assert kappa_bar_2 == pytest.approx(kap / math.sqrt(math.pi), rel=1e-15)
 
 
 # ------------------------------------------------------------------------------------------------

@@ -171,7 +171,7 @@ def collision_average(integrand, dim: int) -> sp.Expr:
     if odd:
         raise AssertionError("integrand odd in sigma-hat")
     val = sp.Integer(0)
-    for (par, n1, n2, nh, dkey), coeff in even.items():
+    for (par, _n1, _n2, nh, _dkey), coeff in even.items():
         mono = sp.Rational(coeff.numerator, coeff.denominator) * sp.Rational(1, 2) ** nh
         for sym, e in zip(params, par):
             mono *= sym ** e

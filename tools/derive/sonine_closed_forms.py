@@ -214,11 +214,16 @@ def transport_families(d: int, N: int, M: int) -> dict:
                 out["VL", m, k, ll] = _to_ul(sv)
                 out["TL", m, k, ll] = _to_ul(st)
     # M-type (particle 1 carries L_m(X^2), split by the addition theorem)
-    Av = {(aa, j, ll): _omega(Px[aa] * dv[j] * z * Ez[ll]) for aa in range(M + 1) for j in range(N) for ll in range(N)}
-    B0 = {(aa, j, ll): _omega(Px[aa] * tv0[j] * z2 * Fz[ll]) for aa in range(M + 1) for j in range(N) for ll in range(N)}
-    B1 = {(aa, j, ll): _omega(Px[aa] * tv0[j] * Fz[ll]) for aa in range(M + 1) for j in range(N) for ll in range(N)}
-    B2 = {(aa, j, ll): _omega(Px[aa] * tv2[j] * z2 * Fz[ll]) for aa in range(M + 1) for j in range(N) for ll in range(N)}
-    B3 = {(aa, j, ll): _omega(Px[aa] * tv2[j] * Fz[ll]) for aa in range(M + 1) for j in range(N) for ll in range(N)}
+    Av = {(aa, j, ll): _omega(Px[aa] * dv[j] * z * Ez[ll])
+          for aa in range(M + 1) for j in range(N) for ll in range(N)}
+    B0 = {(aa, j, ll): _omega(Px[aa] * tv0[j] * z2 * Fz[ll])
+          for aa in range(M + 1) for j in range(N) for ll in range(N)}
+    B1 = {(aa, j, ll): _omega(Px[aa] * tv0[j] * Fz[ll])
+          for aa in range(M + 1) for j in range(N) for ll in range(N)}
+    B2 = {(aa, j, ll): _omega(Px[aa] * tv2[j] * z2 * Fz[ll])
+          for aa in range(M + 1) for j in range(N) for ll in range(N)}
+    B3 = {(aa, j, ll): _omega(Px[aa] * tv2[j] * Fz[ll])
+          for aa in range(M + 1) for j in range(N) for ll in range(N)}
     s1_0 = beta + 1
     c_tm = Fr(1, d - 1) - dinv
     for m in ms:

@@ -16,7 +16,7 @@ from typing import NamedTuple
 import numba
 
 from .. import status as st
-from .._jit import jitable, stage
+from .._jit import jitable
 from .onsager import (
     onsager_dufour_violation_reduced,
     onsager_p,

@@ -27,6 +27,8 @@ polynomial integrands that occur (see :mod:`granmix.theory.sonine.integrals`):
   ``tools/derive/sonine_rules.py`` (module :mod:`._rules`);
 * the Gauss–Hermite rule, weight :math:`e^{-h^2}/\sqrt\pi` on the real line.
 
+The Laguerre (Sonine) polynomials follow [CC70]_; the rules are built as in [GW69]_.
+
 References
 ----------
 .. [GW69] G. H. Golub and J. H. Welsch, "Calculation of Gauss quadrature rules",
@@ -37,7 +39,6 @@ References
 
 from __future__ import annotations
 
-import math
 
 import numba
 import numpy as np

@@ -52,6 +52,8 @@ from the linear solution, with a homotopy in the restitution coefficients from t
 elastic limit as fallback.  The :math:`x_1`-derivatives at constant :math:`p, T` come
 from implicit differentiation (complex-step partial derivatives of the residual).
 
+For one component the truncated equations are those of [BP06]_ and [SM09]_.
+
 References
 ----------
 .. [BP06] N. V. Brilliantov and T. Pöschel, "Breakdown of the Sonine expansion for the
@@ -72,8 +74,8 @@ from .basis import laguerre_all
 from .integrals import pair_scalar_family
 from .transport import _lu_solve
 
-__all__ = ["CLOSURE_LINEAR", "CLOSURE_QUADRATIC", "CLOSURE_FULL", "CLOSURES", "K_MAX", "hcs_residual", "solve_hcs_order",
-           "HCS_OUTPUTS"]
+__all__ = ["CLOSURE_LINEAR", "CLOSURE_QUADRATIC", "CLOSURE_FULL", "CLOSURES", "K_MAX", "hcs_residual",
+           "solve_hcs_order", "HCS_OUTPUTS"]
 
 CLOSURE_LINEAR = 0
 CLOSURE_QUADRATIC = 1
@@ -169,7 +171,8 @@ def hcs_residual(d, K, closure, x1, gamma, a, mu12, mu21, s11, s22, alpha12, fse
             coll = C[0, i, k] + C[1, i, k]
             if closure != CLOSURE_LINEAR:
                 coll += C[2, i, k]
-            res[1 + i * K + (k - 2)] = coll + zi * (k * a[i, k] * _h(k, d) - (k + d / 2.0 - 1.0) * a[i, k - 1] * _h(k - 1, d))
+            res[1 + i * K + (k - 2)] = coll + zi * (k * a[i, k] * _h(k, d)
+                                                    - (k + d / 2.0 - 1.0) * a[i, k - 1] * _h(k - 1, d))
     return zeta[0], zeta[1]
 
 

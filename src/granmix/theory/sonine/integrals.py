@@ -55,6 +55,8 @@ make them collision frequencies are applied in :mod:`granmix.theory.sonine.trans
 The families are checked against the closed forms of the symbolic engine
 ``tools/derive/engine.py`` (``tests/theory/test_sonine_integrals.py``).
 
+The collision integrals generalize those of [GMD06]_; the addition theorem is [Sz75]_ (5.1.11).
+
 References
 ----------
 .. [GMD06] V. Garzó, J. M. Montanero and J. W. Dufty, "Mass and heat fluxes for a binary

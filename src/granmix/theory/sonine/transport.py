@@ -64,11 +64,11 @@ import numba
 import numpy as np
 
 from .basis import NODES_MAX, laguerre_all, laguerre_rule
-from .closed_forms import LAM_MAX, LAM_MIN, dense_table, eval_transport_dense
+from .closed_forms import LAM_MAX, LAM_MIN, eval_transport_dense
 from .integrals import pair_transport_families
 
-__all__ = ["solve_transport", "make_workspace", "collision_matrices", "source_vectors", "TRANSPORT_OUTPUTS", "source_rule", "N_MAX", "SCHEME_ORDER",
-           "SCHEME_GMD06"]
+__all__ = ["solve_transport", "make_workspace", "collision_matrices", "source_vectors", "TRANSPORT_OUTPUTS",
+           "source_rule", "N_MAX", "SCHEME_ORDER", "SCHEME_GMD06"]
 
 #: largest supported Sonine order (limited by the tabulated quadrature rules)
 N_MAX = (NODES_MAX - 8) // 2
