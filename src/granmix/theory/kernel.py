@@ -38,6 +38,7 @@ import numba
 import numpy as np
 
 from .. import status as st
+from .._dual import Dual
 from .._jit import jitable, stage
 from .collision import (
     heat_frequency_cross,
@@ -230,6 +231,69 @@ def _solve_log_gamma(s0, step, m, d, cum):
     return math.nan, False
 
 
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _residual_slope(s, m, d, cum):
+    """:func:`_residual` and its derivative along s = ln gamma (one dual evaluation)."""
+    g = math.exp(s)
+    gd = Dual(g, 0.0, g)  # d gamma / ds = gamma
+    if not cum:
+        f = temperature_ratio_condition(m, gd)
+        return f.v, f.d2
+    z1, z2, _, _, _, _, _ = _hcs_values(m, gd, d, True)
+    return z1.v - z2.v, z1.d2 - z2.d2
+
+
+_NEWTON_MAXIT = 40
+_NEWTON_MAXSTEP = 2.0     # largest Newton step in ln(gamma)
+_NEWTON_STEPTOL = 1e-11   # converged when a step is below this (relative to max(1, |s|))
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _newton_log_gamma(s0, m, d, cum):
+    """Safeguarded Newton iteration for the root of zeta1* = zeta2* in s = ln(gamma), from s0.
+
+    Each iterate updates a bracket (the last s with a negative and with a positive residual);
+    a Newton step that leaves the bracket or has the wrong slope is replaced by bisection of
+    the bracket; before there is a bracket, steps are limited to ``_NEWTON_MAXSTEP`` (and a
+    wrong slope gives a step of that length towards the sign change, since the residual goes
+    from -inf to +inf).  Without convergence in ``_NEWTON_MAXIT`` steps (``ok = False``) the
+    caller falls back to bracketing and Brent's method (:func:`_solve_log_gamma`).  Converged when a step is below ``_NEWTON_STEPTOL``
+    (relative): the error of the returned iterate is then of the order of the square of
+    that step, far below rounding.  Returns ``(s, ok)``.
+    """
+    s = s0
+    lo = -math.inf  # last s with a negative residual
+    hi = math.inf   # last s with a positive residual
+    for _ in range(_NEWTON_MAXIT):
+        f, fp = _residual_slope(s, m, d, cum)
+        if not (math.isfinite(f) and math.isfinite(fp)):
+            return math.nan, False
+        if f == 0.0:
+            return s, True
+        if f < 0.0:
+            lo = s
+        else:
+            hi = s
+        a = min(lo, hi)
+        b = max(lo, hi)
+        bracketed = math.isfinite(a) and math.isfinite(b)
+        step = -f / fp
+        s_new = s + step
+        if fp > 0.0 and abs(step) <= _NEWTON_STEPTOL * max(1.0, abs(s)):
+            return s_new, True
+        if bracketed:
+            if not (fp > 0.0 and a <= s_new <= b):
+                s_new = 0.5 * (a + b)
+        elif fp > 0.0:  # no bracket yet: damped Newton step
+            s_new = s + max(-_NEWTON_MAXSTEP, min(_NEWTON_MAXSTEP, step))
+        else:  # downhill slope: walk towards the sign change (residual -> -inf / +inf as s -> -inf / +inf)
+            s_new = s - _NEWTON_MAXSTEP if f > 0.0 else s + _NEWTON_MAXSTEP
+        if abs(s_new) > 200.0:
+            return math.nan, False
+        s = s_new
+    return math.nan, False
+
+
 # ---------------------------------------------------------------------------------------
 # stages
 # ---------------------------------------------------------------------------------------
@@ -237,36 +301,37 @@ def _solve_log_gamma(s0, step, m, d, cum):
 
 @jitable
 def hcs_state(m, gamma, d, hcs_order, equipartition):
-    r"""The :class:`HCSState` at a given temperature ratio (complex-step derivatives).
+    r"""The :class:`HCSState` at a given temperature ratio (exact derivatives by dual numbers).
 
     ``gamma`` is the root of :math:`\zeta_1^* = \zeta_2^*` (or 1 with ``equipartition``);
     with ``equipartition`` the cooling rate is :math:`x_1\zeta_1^* + x_2\zeta_2^*` and
     :math:`d\gamma/dx_1 = 0`.  ``hcs_order`` 0: Maxwellian HCS, 1: cumulants to first order.
+    One evaluation with :class:`~granmix._dual.Dual` arguments ``x1 + e1``, ``gamma + e2``
+    gives every partial derivative along :math:`x_1` and :math:`\gamma`.
     """
     cum = hcs_order >= 1
     x1 = m.x1
     x2 = m.x2
-    bx = _hcs_values(with_x1(m, complex(x1, _H)), gamma, d, cum)  # partial derivatives along x1
-    z1 = bx[0].real
-    z2 = bx[1].real
+    b = _hcs_values(with_x1(m, Dual(x1, 1.0, 0.0)), Dual(gamma, 0.0, 1.0), d, cum)
+    z1 = b[0]
+    z2 = b[1]
     if equipartition:
         dgamma = 0.0
-        zeta = x1 * z1 + x2 * z2
-        dzeta = (z1 - z2) + (x1 * bx[0].imag + x2 * bx[1].imag) / _H
-        dg1 = bx[2].imag / _H
-        dg2 = bx[3].imag / _H
-        dc1 = bx[4].imag / _H
-        dc2 = bx[5].imag / _H
+        zeta = x1 * z1.v + x2 * z2.v
+        dzeta = (z1.v - z2.v) + (x1 * z1.d1 + x2 * z2.d1)
+        dg1 = b[2].d1
+        dg2 = b[3].d1
+        dc1 = b[4].d1
+        dc2 = b[5].d1
     else:
-        bg = _hcs_values(m, complex(gamma, _H), d, cum)  # partial derivatives along gamma
-        dgamma = -(bx[0].imag - bx[1].imag) / (bg[0].imag - bg[1].imag)
-        zeta = z1
-        dzeta = (bx[0].imag + dgamma * bg[0].imag) / _H
-        dg1 = (bx[2].imag + dgamma * bg[2].imag) / _H
-        dg2 = (bx[3].imag + dgamma * bg[3].imag) / _H
-        dc1 = (bx[4].imag + dgamma * bg[4].imag) / _H
-        dc2 = (bx[5].imag + dgamma * bg[5].imag) / _H
-    return HCSState(gamma, bx[2].real, bx[3].real, zeta, bx[4].real, bx[5].real, dgamma, dg1, dg2, dzeta,
+        dgamma = -(z1.d1 - z2.d1) / (z1.d2 - z2.d2)
+        zeta = z1.v
+        dzeta = z1.d1 + dgamma * z1.d2
+        dg1 = b[2].d1 + dgamma * b[2].d2
+        dg2 = b[3].d1 + dgamma * b[3].d2
+        dc1 = b[4].d1 + dgamma * b[4].d2
+        dc2 = b[5].d1 + dgamma * b[5].d2
+    return HCSState(gamma, b[2].v, b[3].v, zeta, b[4].v, b[5].v, dgamma, dg1, dg2, dzeta,
                     dc1, dc2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
@@ -286,9 +351,14 @@ def gmd06_hcs_stage(m, d, hcs_order, equipartition):
     if equipartition or elastic:
         gamma = 1.0
     else:
-        s, ok = _solve_log_gamma(0.0, 0.25, m, d, False)
+        s, ok = _newton_log_gamma(0.0, m, d, False)
+        if not ok:
+            s, ok = _solve_log_gamma(0.0, 0.25, m, d, False)
         if ok and cum:
-            s, ok = _solve_log_gamma(s, 0.02, m, d, True)
+            s_max = s
+            s, ok = _newton_log_gamma(s_max, m, d, True)
+            if not ok:
+                s, ok = _solve_log_gamma(s_max, 0.02, m, d, True)
         if not ok or not math.isfinite(s):
             return _nan_hcs(), st.GAMMA_UNSOLVED
         gamma = math.exp(s)
@@ -305,7 +375,13 @@ def hcs_flags(h, d, hcs_order):
     1e-4 of the particles of its species, :func:`granmix.theory.sonine.hcs.negative_fraction`)
     and ``hcs_untrusted`` (a Sonine coefficient :math:`|a_{k,i}| > 0.5`)."""
     status = 0
-    if hcs_order >= 1:
+    if hcs_order == 1:  # first Sonine (GMD06): a_2 = c/2 only, decided without arrays
+        for a2 in (0.5 * h.c1, 0.5 * h.c2):
+            if _negative_part_exceeds_k1(d, a2):
+                status |= st.DISTRIBUTION_NEGATIVE
+            if not abs(a2) <= SONINE_COEFFICIENT_MAX:
+                status |= st.HCS_UNTRUSTED
+    elif hcs_order >= 2:
         a = _coefficients(h, hcs_order)
         for i in range(2):
             if negative_fraction(d, a[i], hcs_order) > NEGATIVE_FRACTION_TOL:
@@ -314,6 +390,82 @@ def hcs_flags(h, d, hcs_order):
                 if not abs(a[i, k]) <= SONINE_COEFFICIENT_MAX:
                     status |= st.HCS_UNTRUSTED
     return status
+
+
+_SQRT_PI = 1.7724538509055159
+_CLEAR_MARGIN = 0.1  # closed form trusted when at least 10 % away from the threshold
+
+
+@jitable
+def _incomplete_gammas(alpha, r):
+    """(Gamma(alpha+1, r), Gamma(alpha+2, r), Gamma(alpha+3, r)) for alpha = 0 or 1/2, r >= 0
+    (upper incomplete gamma functions; recurrence Gamma(s+1, r) = s Gamma(s, r) + r^s e^-r)."""
+    e = math.exp(-r)
+    if alpha == 0.0:
+        g0 = e
+        g1 = g0 + r * e
+        g2 = 2.0 * g1 + r * r * e
+    else:
+        sr = math.sqrt(r)
+        g0 = sr * e + 0.5 * _SQRT_PI * math.erfc(sr)
+        g1 = 1.5 * g0 + r * sr * e
+        g2 = 2.5 * g1 + r * r * sr * e
+    return g0, g1, g2
+
+
+@jitable
+def _negative_fraction_k1(d, a2):
+    r"""Closed form of :func:`~granmix.theory.sonine.hcs.negative_fraction` for ``K = 1``:
+    ``(fraction, clear)``.
+
+    :math:`\Pi(y) = 1 + a_2L_2^{(\alpha)}(y) = \tfrac{a_2}{2}[(y-c)^2 - D]`, with
+    :math:`\alpha = d/2 - 1`, :math:`c = \alpha + 2`, :math:`D = c - 2/a_2`: its negative part
+    lies between or outside the roots :math:`c \pm \sqrt D`, and the fraction of particles in
+    it is a combination of upper incomplete gamma functions.  ``clear`` is ``False`` where the
+    grid scan of ``negative_fraction`` could miss a negative interval (one narrower than its
+    grid step, 0.5, for ``a_2 > 0``) or the dimension is not 2 or 3; the caller then uses the
+    scan.
+    """
+    if not (d == 3.0 or d == 2.0):
+        return math.nan, False
+    if a2 == 0.0:
+        return 0.0, True
+    alpha = 0.5 * d - 1.0
+    c = alpha + 2.0
+    D = c - 2.0 / a2
+    if not D > 0.0:  # a2 > 0 and Pi >= 0 everywhere
+        return 0.0, True
+    sq = math.sqrt(D)
+    r1 = c - sq
+    r2 = c + sq
+    q0 = c * c - D
+    norm = 1.0 if alpha == 0.0 else 0.5 * _SQRT_PI  # Gamma(alpha + 1)
+    g0a, g1a, g2a = _incomplete_gammas(alpha, max(r1, 0.0))
+    g0b, g1b, g2b = _incomplete_gammas(alpha, r2)
+    if a2 > 0.0:  # negative between the roots (both in (0, c + sqrt(c)))
+        if 2.0 * sq < 1.0:
+            return math.nan, False
+        total = (g2a - g2b) - 2.0 * c * (g1a - g1b) + q0 * (g0a - g0b)
+        return -0.5 * a2 * total / norm, True
+    # a2 < 0: negative beyond r2 and, if r1 > 0, below r1
+    total = g2b - 2.0 * c * g1b + q0 * g0b
+    if r1 > 0.0:
+        h0, h1, h2 = _incomplete_gammas(alpha, 0.0)
+        total += (h2 - g2a) - 2.0 * c * (h1 - g1a) + q0 * (h0 - g0a)
+    return -0.5 * a2 * total / norm, True
+
+
+@stage
+def _negative_part_exceeds_k1(d, a2):
+    """``negative_fraction(d, [1, 0, a2], 1) > NEGATIVE_FRACTION_TOL``: from the closed form
+    (:func:`_negative_fraction_k1`) where it is unambiguous, else by the scan itself."""
+    v, clear = _negative_fraction_k1(d, a2)
+    if clear and abs(v - NEGATIVE_FRACTION_TOL) > _CLEAR_MARGIN * NEGATIVE_FRACTION_TOL:
+        return v > NEGATIVE_FRACTION_TOL
+    a = np.zeros(3)
+    a[0] = 1.0
+    a[2] = a2
+    return negative_fraction(d, a, 1) > NEGATIVE_FRACTION_TOL
 
 
 @stage
