@@ -12,11 +12,11 @@ the compiled batch driver) → ``analyses`` (``onsager``, ``stability``) → ``a
 ``figures``, ``cli`` (presentation).
 """
 
-from . import models, status
-from .api import INPUT_NAMES, OUTPUT_NAMES, evaluate, fluxes, onsager_coefficients
+from . import kernel, models, status
+from .api import INPUT_NAMES, OUTPUT_NAMES, evaluate, fluxes, onsager_coefficients, point
 from .inputs import State
 from .models import MODELS, Approximation
 
-__all__ = ["evaluate", "fluxes", "onsager_coefficients", "State", "Approximation", "MODELS", "models",
-           "INPUT_NAMES", "OUTPUT_NAMES", "status", "__version__"]
+__all__ = ["evaluate", "point", "fluxes", "onsager_coefficients", "State", "Approximation", "MODELS", "models",
+           "INPUT_NAMES", "OUTPUT_NAMES", "status", "kernel", "__version__"]
 __version__ = "0.1.0"

@@ -8,6 +8,9 @@ r"""Labelled, broadcasting evaluation of the whole theory: :func:`evaluate`.
 
 from __future__ import annotations
 
+import math
+import threading
+
 import numpy as np
 import xarray as xr
 
@@ -17,8 +20,8 @@ from .inputs import INPUT_SPECS, State
 from .models import Approximation
 from . import kernel as _kernel
 
-__all__ = ["evaluate", "fluxes", "onsager_coefficients", "State", "Approximation", "OUTPUT_NAMES", "INPUT_NAMES",
-           "OUTPUT_META"]
+__all__ = ["evaluate", "point", "fluxes", "onsager_coefficients", "State", "Approximation", "OUTPUT_NAMES",
+           "INPUT_NAMES", "OUTPUT_META"]
 
 INPUT_NAMES = inputs.INPUT_NAMES
 OUTPUT_NAMES = ("status",) + _kernel.OUTPUTS
@@ -48,12 +51,15 @@ def evaluate(
     cumulants=None,
     equipartition=None,
     errors: str = "flag",
+    threads=None,
 ) -> xr.Dataset:
     r"""Temperature ratio, cooling rate and every Navier–Stokes transport coefficient.
 
     Inputs broadcast against each other like NumPy arrays (or by dimension name if they
     are :class:`xarray.DataArray`).  The result is an :class:`xarray.Dataset` indexable by
     the output names (``r["eta"]``), with units and equation references in the attributes.
+    Dask-backed :class:`xarray.DataArray` inputs give a lazy result, chunked like the inputs
+    (``docs/performance.md``).
 
     Parameters
     ----------
@@ -96,7 +102,13 @@ def evaluate(
         Error policy for invalid inputs, the same for scalars and arrays.  ``"flag"``
         (default): invalid points get NaN outputs and status ``invalid_input``, the rest is
         computed.  ``"raise"``: :class:`ValueError` naming the first invalid parameter, its
-        value (and index, for arrays) and its valid range.
+        value (and index, for arrays) and its valid range.  (With dask-backed inputs the
+        check runs when the result is computed, and the index is within the chunk.)
+    threads : int, optional
+        Number of threads of the compiled batch loop (the result is the same bit for bit
+        for any number).  Default: the environment variable ``GRANMIX_NUM_THREADS`` if set,
+        else every core the process may use; with dask-backed inputs the default is 1 per
+        chunk (dask runs the chunks in parallel).
 
     Returns
     -------
@@ -124,30 +136,199 @@ def evaluate(
                                    hcs_closure=hcs_closure, cumulants=cumulants, equipartition=equipartition)
     alphas, names = inputs.resolve_restitution(alpha, alpha11, alpha22, alpha12)
     raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
+    inputs.check_error_policy(errors)
+    if threads is not None:
+        threads = _kernel.resolve_threads(threads)
+    if any(_is_dask(v) for v in raw.values()):
+        return _evaluate_dask(approx, raw, names, errors, threads)
     batch = inputs.prepare(raw, names, errors)
     dims, coords, shape = batch.dims, batch.coords, batch.shape
-    columns = batch.columns()
-    npts = columns[0].shape[0]
-    out = np.empty((npts, len(_kernel.OUTPUTS)), dtype=float)
-    code = np.empty(npts, dtype=np.int64)
-    _kernel.run_batch(approx, columns, np.ascontiguousarray(batch.valid).reshape(-1), out, code)
+    out, code = _run(approx, batch, threads)
 
     data_vars = {}
     code_arr = code.reshape(shape)
     data_vars["status"] = (dims, code_arr, st.flag_attrs())
-    data_vars["status_text"] = (dims, st.describe(code_arr), {"long_name": "status ('ok' or flag names)"})
+    data_vars["status_text"] = (dims, st.describe(code_arr), dict(_STATUS_TEXT_ATTRS))
     for k, name in enumerate(_kernel.OUTPUTS):
-        long_name, units, ref = OUTPUT_META[name]
-        data_vars[name] = (dims, out[:, k].reshape(shape), {"long_name": long_name, "units": units,
-                                                           "reference": ref, "model": approx.name})
+        data_vars[name] = (dims, out[:, k].reshape(shape), _output_attrs(name, approx))
     for name in INPUT_NAMES:
-        arr = batch.arrays[name]
-        data_vars["input_" + name] = (dims, arr, {"long_name": f"input {name}",
-                                                  "valid_range": INPUT_SPECS[name].range_text()})
+        data_vars["input_" + name] = (dims, batch.arrays[name], _input_attrs(name))
+    return xr.Dataset(data_vars, coords=coords, attrs=_result_attrs(approx))
+
+
+_STATUS_TEXT_ATTRS = {"long_name": "status ('ok' or flag names)"}
+
+
+def _output_attrs(name, approx):
+    long_name, units, ref = OUTPUT_META[name]
+    return {"long_name": long_name, "units": units, "reference": ref, "model": approx.name}
+
+
+def _input_attrs(name):
+    return {"long_name": f"input {name}", "valid_range": INPUT_SPECS[name].range_text()}
+
+
+def _result_attrs(approx):
     attrs = approx.attrs()
     attrs["source"] = ("granmix: Garzó, Montanero & Dufty, Phys. Fluids 18, 083305 (2006) "
                        "and docs/theory.md")
-    return xr.Dataset(data_vars, coords=coords, attrs=attrs)
+    return attrs
+
+
+def _run(approx, batch, threads):
+    """``(out, code)``: the compiled kernel on a prepared batch (``out`` of shape (N, outputs))."""
+    columns = batch.columns()
+    npts = columns[0].shape[0]
+    out = np.empty((npts, len(_kernel.OUTPUTS)), dtype=float)
+    code = np.empty(npts, dtype=np.int64)
+    _kernel.run_batch(approx, columns, np.ascontiguousarray(batch.valid).reshape(-1), out, code, threads=threads)
+    return out, code
+
+
+def _is_dask(value) -> bool:
+    """``True`` for an :class:`xarray.DataArray` backed by a dask array."""
+    return isinstance(value, xr.DataArray) and value.chunks is not None
+
+
+def _evaluate_dask(approx, raw, names, errors, threads):
+    """:func:`evaluate` on dask-backed inputs: a lazy Dataset, one kernel call per chunk
+    (:func:`xarray.apply_ufunc` with ``dask="parallelized"``)."""
+    arrays = xr.broadcast(*[v if isinstance(v, xr.DataArray) else xr.DataArray(v) for v in raw.values()])
+    arrays = [a.astype(float) for a in arrays]
+    nout = len(_kernel.OUTPUTS)
+    per_chunk = 1 if threads is None else threads
+
+    def chunk(*cols):
+        batch = inputs.prepare(dict(zip(INPUT_NAMES, cols)), names, errors)
+        out, code = _run(approx, batch, per_chunk)
+        return (code.reshape(batch.shape),) + tuple(out[:, k].reshape(batch.shape) for k in range(nout))
+
+    results = xr.apply_ufunc(chunk, *arrays, dask="parallelized", output_core_dims=[()] * (nout + 1),
+                             output_dtypes=[np.int64] + [float] * nout)
+    status = results[0]
+    data_vars = {"status": status.assign_attrs(st.flag_attrs())}
+    data_vars["status_text"] = xr.apply_ufunc(st.describe, status, dask="parallelized",
+                                              output_dtypes=[object]).assign_attrs(dict(_STATUS_TEXT_ATTRS))
+    for k, name in enumerate(_kernel.OUTPUTS):
+        data_vars[name] = results[k + 1].assign_attrs(_output_attrs(name, approx))
+    for name, arr in zip(INPUT_NAMES, arrays):
+        data_vars["input_" + name] = arr.assign_attrs(_input_attrs(name))
+    return xr.Dataset(data_vars, attrs=_result_attrs(approx))
+
+
+_APPROXIMATIONS: dict = {}
+_APPROX_KEYS = ("dimension", "sonine_order", "hcs_order", "hcs_closure", "cumulants", "equipartition")
+
+
+def _approximation(model, options: dict):
+    """``(Approximation, kernel args)`` of ``model``/``options``, cached (a point call must not
+    pay for resolving the same model again); the key holds the types, so ``cumulants=1`` is
+    rejected even after ``cumulants=True`` was cached."""
+    try:
+        key = (model, type(model), tuple((k, type(v), v) for k, v in options.items()))
+        hash(key)
+    except TypeError:
+        key = None
+    hit = _APPROXIMATIONS.get(key) if key is not None else None
+    if hit is None:
+        unknown = sorted(set(options) - set(_APPROX_KEYS))
+        if unknown:
+            raise TypeError(f"point() got unexpected keyword argument(s): {', '.join(unknown)}")
+        approx = Approximation.resolve(model, **options)
+        hit = (approx, approx.kernel_args())
+        if key is not None and len(_APPROXIMATIONS) < 1024:
+            _APPROXIMATIONS[key] = hit
+    return hit
+
+
+_SPECS = tuple(INPUT_SPECS[k] for k in INPUT_NAMES)
+_WORKSPACES = threading.local()
+
+
+def _number(value) -> float:
+    """``float(value)`` for a number or numeric string, NaN for anything else (booleans too)."""
+    t = type(value)
+    if t is float:
+        return value
+    if t is int:
+        return float(value)
+    if isinstance(value, (bool, np.bool_)):
+        return math.nan
+    if np.ndim(value) != 0:
+        raise ValueError(f"point() takes scalar inputs, got an array of shape {np.shape(value)} "
+                         "(use granmix.evaluate for arrays)")
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def _in_range(spec, v: float) -> bool:
+    if not math.isfinite(v):
+        return False
+    if v < spec.lower or (spec.lower_open and v == spec.lower):
+        return False
+    return not (v > spec.upper or (spec.upper_open and v == spec.upper))
+
+
+def point(mass_ratio, size_ratio, x1, alpha11=None, alpha22=None, alpha12=None, *, alpha=None, m2=1.0,
+          sigma2=1.0, n=1.0, T=1.0, model=None, errors: str = "flag", **approximation) -> dict:
+    r"""One state point, without arrays or labels: a plain ``dict`` output name -> value.
+
+    The light single-state call for code that evaluates one state at a time (a CFD closure
+    called per cell); the numbers are those of :func:`evaluate` (the same compiled kernel),
+    at a small fraction of its per-call cost (benchmark: ``benchmarks/bench_evaluate.py``).
+
+    Parameters
+    ----------
+    mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, alpha, m2, sigma2, n, T
+        Scalars, as in :func:`evaluate` (same units and valid ranges).
+    model, **approximation
+        The approximation, as in :func:`evaluate`: ``model=`` or the options ``dimension``,
+        ``sonine_order``, ``hcs_order``, ``hcs_closure``, ``cumulants``, ``equipartition``.
+    errors : {"flag", "raise"}
+        As in :func:`evaluate`, with the same messages: ``"flag"`` (default) gives NaN
+        outputs and status ``invalid_input``; ``"raise"`` raises :class:`ValueError`
+        naming the first invalid parameter.
+
+    Returns
+    -------
+    dict
+        ``"status"`` (int bitmask, 0 = ok; names: :func:`granmix.status.describe`), then every
+        output of :data:`OUTPUT_NAMES` as a float.
+
+    Examples
+    --------
+    >>> p = point(4, 1, 0.2, alpha=0.9)
+    >>> p["status"], round(p["gamma"], 6)
+    (0, 1.152775)
+    >>> point(4, 1, 0.2, alpha=1.5, errors="raise")
+    Traceback (most recent call last):
+    ...
+    ValueError: invalid alpha=1.5: must be a finite number in (0, 1]
+    """
+    approx, kargs = _approximation(model, approximation)
+    if errors != "flag":
+        inputs.check_error_policy(errors)
+    alphas, names = inputs.resolve_restitution(alpha, alpha11, alpha22, alpha12)
+    raw = (mass_ratio, size_ratio, x1, alphas["alpha11"], alphas["alpha22"], alphas["alpha12"], m2, sigma2, n, T)
+    v = [_number(x) for x in raw]
+    if errors == "raise":
+        for spec, x, given in zip(_SPECS, v, raw):
+            if not _in_range(spec, x):
+                raise ValueError(inputs.range_error(names.get(spec.name, spec.name), given, spec_name=spec.name))
+    d, sonine, hcs_order, closure, equip = kargs
+    if not approx.uses_sonine_solver:
+        res = _kernel.point_gmd06(*v, d, hcs_order, equip)
+    else:
+        cache = _WORKSPACES.__dict__
+        arrays = cache.get(approx)
+        if arrays is None:
+            arrays = cache[approx] = _kernel.solver_arrays(approx)
+        res = _kernel.point_general(*v, d, sonine, hcs_order, closure, equip, *arrays)
+    out = dict(zip(_kernel.POINT_OUTPUTS, res.tolist()))
+    out["status"] = int(out["status"])
+    return out
 
 
 def onsager_coefficients(result) -> xr.Dataset:

@@ -22,6 +22,9 @@ from :meth:`granmix.models.Approximation.kernel_args`.
 from __future__ import annotations
 
 import math
+import os
+import threading
+from concurrent.futures import ThreadPoolExecutor
 
 import numba
 import numpy as np
@@ -37,7 +40,9 @@ from .theory.parameters import mixture
 from .theory.records import Dimensional, HCSState, Reduced, Transport
 
 __all__ = ["INPUTS", "OUTPUTS", "OUTPUT_TABLE", "OUTPUT_META", "evaluate_batch", "evaluate_batch_gmd06",
-           "run_batch", "solver_arrays", "stages"]
+           "run_batch", "resolve_threads", "solver_arrays", "stages",
+           "THREADS_ENV", "available_cores", "chunk_bounds",
+           "POINT_OUTPUTS", "point_function", "point_gmd06", "point_general"]
 
 INPUTS = INPUT_NAMES
 """Input columns of the kernel, in order."""
@@ -111,7 +116,7 @@ _ARGS = ("hcs", "transport", "reduced", "dimensional", "analyses")
 
 def _fill(out, hcs, transport, reduced, dimensional, analyses):
     """Copy the outputs from the stage records into ``out`` (compiled: see :func:`_fill_impl`)."""
-    for k, (name, record, field, *_) in enumerate(OUTPUT_TABLE):
+    for k, (_name, record, field, *_) in enumerate(OUTPUT_TABLE):
         out[k] = getattr(locals()[record], field)
 
 
@@ -204,7 +209,10 @@ def _stages_point(inp, d, sonine, hcs_order, closure, equip, cf, ws):
     return m, u, h, details, t, red, dim, an, status
 
 
-@numba.njit(**_JIT)
+_JIT_BATCH = dict(_JIT, nogil=True)  # the batch loops release the GIL: chunks run on threads (run_batch)
+
+
+@numba.njit(**_JIT_BATCH)
 def evaluate_batch(columns, valid, d, sonine, hcs_order, closure, equip, cf, ws, out, status):
     """Evaluate every point whose ``valid`` flag is set (any approximation).
 
@@ -225,7 +233,7 @@ def evaluate_batch(columns, valid, d, sonine, hcs_order, closure, equip, cf, ws,
         status[i] = _point(inp, d, sonine, hcs_order, closure, equip, cf, ws, out[i])
 
 
-@numba.njit(**_JIT)
+@numba.njit(**_JIT_BATCH)
 def evaluate_batch_gmd06(columns, valid, d, hcs_order, equip, out, status):
     """:func:`evaluate_batch` for the GMD06 scheme with GMD06's HCS (``hcs_order`` 0 or 1)."""
     inp = np.empty(10)
@@ -240,14 +248,100 @@ def evaluate_batch_gmd06(columns, valid, d, hcs_order, equip, out, status):
         status[i] = _point_gmd06(inp, d, hcs_order, equip, out[i])
 
 
-def run_batch(approx, columns, valid, out, status):
+THREADS_ENV = "GRANMIX_NUM_THREADS"
+"""Environment variable with the default number of threads of a batch evaluation."""
+
+_MIN_CHUNK = 2048  # points per chunk at least: below that the thread hand-off costs more than it saves
+_CHUNKS_PER_THREAD = 4  # several chunks per thread balance points of unequal cost (Newton fallbacks)
+
+
+def available_cores() -> int:
+    """The number of cores this process may run on (its CPU affinity where the OS reports it)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):  # pragma: no cover - not Linux
+        return os.cpu_count() or 1
+
+
+def resolve_threads(threads=None) -> int:
+    """The number of threads of a batch evaluation: ``threads`` if given, else the environment
+    variable :data:`THREADS_ENV` (``GRANMIX_NUM_THREADS``) if set, else every available core.
+
+    >>> resolve_threads(1)
+    1
+    >>> resolve_threads(0)
+    Traceback (most recent call last):
+    ...
+    ValueError: invalid threads=0: must be an integer >= 1
+    """
+    from .inputs import check_int
+
+    if threads is None:
+        env = os.environ.get(THREADS_ENV, "").strip()
+        if not env:
+            return available_cores()
+        try:
+            threads = int(env)
+        except ValueError:
+            raise ValueError(f"invalid {THREADS_ENV}={env!r}: must be an integer >= 1") from None
+        if threads < 1:
+            raise ValueError(f"invalid {THREADS_ENV}={env!r}: must be an integer >= 1")
+        return threads
+    return check_int("threads", threads, 1)
+
+
+def chunk_bounds(n: int, threads: int) -> list:
+    """``[(start, stop), ...]``: contiguous chunks covering ``range(n)`` for ``threads`` threads
+    (one chunk if ``threads == 1`` or ``n`` is small)."""
+    if threads <= 1 or n < 2 * _MIN_CHUNK:
+        return [(0, n)]
+    count = min(threads * _CHUNKS_PER_THREAD, n // _MIN_CHUNK)
+    edges = [round(k * n / count) for k in range(count + 1)]
+    return list(zip(edges[:-1], edges[1:]))
+
+
+_EXECUTORS: dict = {}
+_EXECUTOR_LOCK = threading.Lock()
+
+
+def _executor(threads: int) -> ThreadPoolExecutor:
+    """A shared pool of ``threads`` worker threads (created once per size)."""
+    with _EXECUTOR_LOCK:
+        ex = _EXECUTORS.get(threads)
+        if ex is None:
+            ex = _EXECUTORS[threads] = ThreadPoolExecutor(threads, thread_name_prefix="granmix")
+        return ex
+
+
+def run_batch(approx, columns, valid, out, status, threads=1):
     """Evaluate a batch in the approximation ``approx`` with the right compiled kernel
-    (:func:`evaluate_batch_gmd06` for the default GMD06 model, else :func:`evaluate_batch`)."""
+    (:func:`evaluate_batch_gmd06` for the default GMD06 model, else :func:`evaluate_batch`).
+
+    With ``threads > 1`` the batch is cut into contiguous chunks that run concurrently on a
+    pool of threads (the compiled loops release the GIL); every point is computed by the same
+    code from its own inputs only, so the result does not depend on ``threads`` (bit for bit).
+    Each chunk of the Sonine solver gets its own work arrays.
+    """
     d, sonine, hcs_order, closure, equip = approx.kernel_args()
+    n = valid.shape[0]
+    nthreads = resolve_threads(threads)
+    chunks = chunk_bounds(n, nthreads)
     if not approx.uses_sonine_solver:
-        evaluate_batch_gmd06(columns, valid, d, hcs_order, equip, out, status)
+        def work(bounds):
+            a, b = bounds
+            evaluate_batch_gmd06(tuple(c[a:b] for c in columns), valid[a:b], d, hcs_order, equip, out[a:b],
+                                 status[a:b])
     else:
-        evaluate_batch(columns, valid, d, sonine, hcs_order, closure, equip, *solver_arrays(approx), out, status)
+        def work(bounds):
+            a, b = bounds
+            cf, ws = solver_arrays(approx)  # the table is cached; fresh work arrays for each chunk
+            evaluate_batch(tuple(c[a:b] for c in columns), valid[a:b], d, sonine, hcs_order, closure, equip, cf,
+                           ws, out[a:b], status[a:b])
+    if len(chunks) == 1:
+        work(chunks[0])
+        return
+    for f in [_executor(min(nthreads, len(chunks))).submit(work, c) for c in chunks]:
+        f.result()
 
 
 def solver_arrays(approx):
@@ -292,3 +386,163 @@ def stages(mass_ratio, size_ratio, x1, alpha11=None, alpha22=None, alpha12=None,
     out.update(transport=t._asdict(), reduced=red._asdict(), dimensional=dim._asdict(), analyses=an._asdict())
     out.update(status=int(code), status_text=st.describe(int(code)), model=approx.name)
     return out
+
+
+# ---------------------------------------------------------------------------------------
+# one state point from scalars: granmix.point and numba callers (point_function)
+# ---------------------------------------------------------------------------------------
+
+POINT_OUTPUTS = ("status",) + OUTPUTS
+"""Order of the array returned by the compiled point functions: the status bitmask (as a
+float, exact) followed by :data:`OUTPUTS` (the order of :data:`granmix.OUTPUT_NAMES`)."""
+
+
+def _bounds(attr):
+    from .inputs import INPUT_SPECS
+
+    return np.array([getattr(INPUT_SPECS[k], attr) for k in INPUTS], dtype=float)
+
+
+_LOWER = _bounds("lower")
+_UPPER = _bounds("upper")
+_LOWER_OPEN = _bounds("lower_open")
+_UPPER_OPEN = _bounds("upper_open")
+
+
+@stage
+def _inputs_valid(inp):
+    """Every input finite and inside its range (:data:`granmix.inputs.INPUT_SPECS`)."""
+    for k in range(10):
+        v = inp[k]
+        if not math.isfinite(v):
+            return False
+        if v < _LOWER[k] or (_LOWER_OPEN[k] != 0.0 and v == _LOWER[k]):
+            return False
+        if v > _UPPER[k] or (_UPPER_OPEN[k] != 0.0 and v == _UPPER[k]):
+            return False
+    return True
+
+
+@numba.njit(**_JIT_BATCH)
+def point_gmd06(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T, d, hcs_order, equip):
+    """One state point of the GMD06 scheme with GMD06's HCS from scalars: a new array in the
+    order of :data:`POINT_OUTPUTS` (``[status, outputs...]``).  Invalid inputs give NaN outputs
+    and status ``invalid_input`` (never an exception)."""
+    inp = np.empty(10)
+    inp[0] = mass_ratio
+    inp[1] = size_ratio
+    inp[2] = x1
+    inp[3] = alpha11
+    inp[4] = alpha22
+    inp[5] = alpha12
+    inp[6] = m2
+    inp[7] = sigma2
+    inp[8] = n
+    inp[9] = T
+    res = np.empty(_N_OUT + 1)
+    out = np.empty(_N_OUT)
+    if _inputs_valid(inp):
+        code = _point_gmd06(inp, d, hcs_order, equip, out)
+    else:
+        code = st.INVALID_INPUT
+        for k in range(_N_OUT):
+            out[k] = math.nan
+    res[0] = code
+    for k in range(_N_OUT):
+        res[k + 1] = out[k]
+    return res
+
+
+@numba.njit(**_JIT_BATCH)
+def point_general(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T, d, sonine, hcs_order,
+                  closure, equip, cf, ws):
+    """:func:`point_gmd06` for any approximation (the Sonine solver with the table ``cf`` and
+    the work arrays ``ws`` of :func:`solver_arrays`; ``ws`` is overwritten)."""
+    inp = np.empty(10)
+    inp[0] = mass_ratio
+    inp[1] = size_ratio
+    inp[2] = x1
+    inp[3] = alpha11
+    inp[4] = alpha22
+    inp[5] = alpha12
+    inp[6] = m2
+    inp[7] = sigma2
+    inp[8] = n
+    inp[9] = T
+    res = np.empty(_N_OUT + 1)
+    out = np.empty(_N_OUT)
+    if _inputs_valid(inp):
+        code = _point(inp, d, sonine, hcs_order, closure, equip, cf, ws, out)
+    else:
+        code = st.INVALID_INPUT
+        for k in range(_N_OUT):
+            out[k] = math.nan
+    res[0] = code
+    for k in range(_N_OUT):
+        res[k + 1] = out[k]
+    return res
+
+
+_POINT_FUNCTIONS: dict = {}
+
+
+def point_function(model=None, **options):
+    r"""The compiled point function of an approximation, for numba code (``@numba.njit``).
+
+    Returns ``f(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T)``, a
+    numba-compiled function of 10 floats (the inputs of :data:`INPUTS`, units as in
+    :func:`granmix.evaluate`) that returns a new float64 array in the order of
+    :data:`POINT_OUTPUTS`: ``out[0]`` is the status bitmask (``int(out[0])``; 0 = ok, see
+    :mod:`granmix.status`), ``out[1:]`` the outputs of :data:`OUTPUTS`.  It can be called
+    from Python too, but is meant to be called inside the user's own compiled loop (a CFD
+    closure), without Python overhead.  Invalid inputs give NaN and status ``invalid_input``.
+
+    Parameters
+    ----------
+    model, **options
+        The approximation, as in :func:`granmix.evaluate` (``model=``, ``dimension=``,
+        ``cumulants=``, ``hcs_order=``, ``equipartition=``, ...).
+
+    Notes
+    -----
+    Only the approximations that use GMD06's closed forms (``sonine_order=None`` with
+    ``hcs_order`` 0 or 1: the default, ``"GMD06-Maxwellian"``, ``d = 2`` or 3, equipartition
+    or not) have a compiled point function; the Sonine solver needs work arrays per caller
+    and raises :class:`NotImplementedError` here (:func:`granmix.point` and
+    :func:`granmix.evaluate` serve every approximation).
+
+    Examples
+    --------
+    >>> import numba
+    >>> f = point_function()                     # the default model (GMD06, cumulant HCS, d = 3)
+    >>> @numba.njit
+    ... def mean_gamma(mu, x1):
+    ...     s = 0.0
+    ...     for k in range(mu.shape[0]):
+    ...         s += f(mu[k], 1.0, x1, 0.9, 0.9, 0.9, 1.0, 1.0, 1.0, 1.0)[1]   # out[1] is gamma
+    ...     return s / mu.shape[0]
+    >>> POINT_OUTPUTS[1]
+    'gamma'
+    >>> round(mean_gamma(np.array([4.0, 4.0]), 0.2), 6) == round(float(point_gmd06(
+    ...     4.0, 1.0, 0.2, 0.9, 0.9, 0.9, 1.0, 1.0, 1.0, 1.0, 3.0, 1, False)[1]), 6)
+    True
+    """
+    from .models import Approximation
+
+    approx = Approximation.resolve(model, **options)
+    if approx.uses_sonine_solver:
+        raise NotImplementedError(f"point_function: no compiled point function for {approx.name!r} yet "
+                                  "(the Sonine solver); use granmix.point or granmix.evaluate")
+    f = _POINT_FUNCTIONS.get(approx)
+    if f is None:
+        d, _, hcs_order, _, equip = approx.kernel_args()
+
+        @numba.njit(**dict(_JIT_BATCH, cache=False))  # a closure over the model; its callee is cached
+        def f(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T):
+            return point_gmd06(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T, d,
+                               hcs_order, equip)
+
+        f.__doc__ = (f"Compiled point function of {approx.name}: 10 floats (granmix.kernel.INPUTS) -> "
+                     "array in the order of granmix.kernel.POINT_OUTPUTS (status, outputs).")
+        _POINT_FUNCTIONS[approx] = f
+    return f
