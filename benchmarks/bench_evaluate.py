@@ -1,35 +1,48 @@
-"""Throughput of granmix.evaluate against a straightforward scalar evaluation.
+"""Throughput and latency of granmix.evaluate / granmix.point against a scalar evaluation.
 
-Run:  python benchmarks/bench_evaluate.py [--points 1000000] [--baseline-points 2000]
+Run:  python benchmarks/bench_evaluate.py [--points 1000000] [--solver-points 20000]
+                                         [--baseline-points 2000] [--repeat 3]
 
-* granmix.evaluate on N random state points over the ranges of issue 2
-  (mu in [1e-3, 1e3] log-uniform, omega in [0.1, 10] log-uniform, x1 in [1e-4, 1-1e-4],
-  alpha_ij in [0.05, 1]), full output set, single thread;
+Rows (every number measured in this run, on this machine):
+
+* points/s of ``granmix.evaluate`` on one thread (``threads=1``: points/s/core) on random state
+  points over mu in [1e-3, 1e3] and omega in [0.1, 10] (log-uniform), x1 in [1e-4, 1-1e-4],
+  alpha_ij in [0.05, 1], full output set, for the Maxwellian HCS, the cumulant HCS (the
+  default), the consistent Sonine approximations N = 2, 4, 6, 10 (``sonine_order=``) and the
+  Sonine HCS K = 2, 3 (``hcs_order=``);
+* the same with ``threads=2`` (and every available core, if more) for the GMD06 models;
 * baseline: the same formulas (granmix's own physics functions and stages, uncompiled)
-  called one point at a time from Python, with scipy.optimize.brentq for the temperature
-  ratio and complex-step implicit differentiation for the x1-derivatives -- what a careful
-  user would write without the compiled kernel -- on a random subset.
+  called one point at a time from Python, scipy.optimize.brentq for the temperature ratio
+  and complex-step implicit differentiation for the x1-derivatives -- what a careful user
+  would write without the compiled kernel -- on a random subset;
+* latency of one call: ``granmix.point`` (plain dict), ``granmix.evaluate`` (a Dataset) and the
+  compiled point function called from a numba loop (``granmix.kernel.point_function``).
 
-Prints points per second for both and their ratio, for cumulants off and on.
+Timings are the best of ``--repeat`` runs (the machine may be shared: the load average is
+printed).
 """
 
 from __future__ import annotations
 
 import argparse
+import datetime
 import math
 import os
 import platform
+import sys
 import time
 
-os.environ.setdefault("NUMBA_NUM_THREADS", "1")
-
+import numba
 import numpy as np
 from scipy.optimize import brentq
 
 import granmix
+from granmix import kernel
 from granmix.theory.hcs import cumulants_for_gamma, partial_cooling_rates
 from granmix.theory.kernel import hcs_state, transport_stage
 from granmix.theory.parameters import mixture
+
+STATE = ("mass_ratio", "size_ratio", "x1", "alpha11", "alpha22", "alpha12")
 
 
 def random_points(n, seed=0):
@@ -46,7 +59,7 @@ def random_points(n, seed=0):
 
 def scalar_point(mu, om, x1, a11, a22, a12, cum, d=3):
     """One state point with plain Python + scipy (the baseline): scipy's brentq for gamma, then
-    granmix's own stages run uncompiled (``hcs_state``: complex-step x1-derivatives;
+    granmix's own stages run uncompiled (``hcs_state``: x1-derivatives;
     ``transport_stage``: every reduced transport coefficient)."""
 
     m = mixture(mu, om, x1, a11, a22, a12, float(d))
@@ -68,35 +81,123 @@ def scalar_point(mu, om, x1, a11, a22, a12, cum, d=3):
     return h, t, status
 
 
+def best_time(fn, repeat):
+    best = math.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
+
+def throughput(pts, repeat, threads, **opts):
+    n = pts["x1"].size
+    granmix.evaluate(**{k: v[:10] for k, v in pts.items()}, threads=1, **opts)  # compile / load the cache
+    t, r = best_time(lambda: granmix.evaluate(**pts, threads=threads, **opts), repeat)
+    status = r["status"].values
+    ok = int(np.sum(status == 0))
+    unsolved = int(np.sum(status & granmix.status.GAMMA_UNSOLVED != 0))
+    return n / t, t, ok, unsolved
+
+
+def baseline(sub, cum):
+    n = sub["x1"].size
+    t0 = time.perf_counter()
+    for i in range(n):
+        scalar_point(*(sub[k][i] for k in STATE), cum)
+    return n / (time.perf_counter() - t0)
+
+
+def latency(fn, number, repeat):
+    """Best mean time of one call (seconds) over ``repeat`` loops of ``number`` calls."""
+    fn()
+    best = math.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        for _ in range(number):
+            fn()
+        best = min(best, (time.perf_counter() - t0) / number)
+    return best
+
+
+def njit_latency(number, repeat):
+    f = kernel.point_function()
+
+    @numba.njit
+    def loop(mu, n):
+        s = 0.0
+        for i in range(n):
+            s += f(mu[i % mu.shape[0]], 1.0, 0.2, 0.9, 0.9, 0.9, 1.0, 1.0, 1.0, 1.0)[1]
+        return s
+
+    mu = np.linspace(1.0, 5.0, 64)
+    loop(mu, 10)
+    best = math.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        loop(mu, number)
+        best = min(best, (time.perf_counter() - t0) / number)
+    return best
+
+
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--points", type=int, default=1_000_000)
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--points", type=int, default=1_000_000, help="points of the GMD06 rows")
+    ap.add_argument("--solver-points", type=int, default=20_000, help="points of the Sonine-solver rows")
     ap.add_argument("--baseline-points", type=int, default=2000)
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--skip-solver", action="store_true", help="only the GMD06 rows (no Sonine solver compile)")
     args = ap.parse_args()
-    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"Python {platform.python_version()}, numpy {np.__version__}; numba threads: 1")
+
+    cores = kernel.available_cores()
+    print(f"date: {datetime.date.today()}; command: python {' '.join(sys.argv)}")
+    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores "
+          f"({cores} available), {platform.system()} {platform.release()}; load average "
+          f"{', '.join(f'{x:.2f}' for x in os.getloadavg())}")
+    print(f"Python {platform.python_version()}, numpy {np.__version__}, numba {numba.__version__}, "
+          f"granmix {granmix.__version__}; best of {args.repeat}")
     pts = random_points(args.points)
+    spts = {k: v[: args.solver_points] for k, v in pts.items()}
     sub = random_points(args.baseline_points, seed=1)
-    granmix.evaluate(**{k: v[:10] for k, v in pts.items()})  # compile / load cache
-    for cum in (False, True):
-        best = math.inf
-        for _ in range(args.repeat):
-            t0 = time.perf_counter()
-            r = granmix.evaluate(**pts, cumulants=cum)
-            best = min(best, time.perf_counter() - t0)
-        ok = int(np.sum(r["status"].values == 0))
-        rate = args.points / best
-        t0 = time.perf_counter()
-        for i in range(args.baseline_points):
-            scalar_point(*(sub[k][i] for k in ("mass_ratio", "size_ratio", "x1", "alpha11", "alpha22", "alpha12")),
-                         cum)
-        base = args.baseline_points / (time.perf_counter() - t0)
-        unsolved = int(np.sum(r["status"].values & granmix.status.GAMMA_UNSOLVED != 0))
-        print(f"cumulants={cum!s:5}  granmix.evaluate: {args.points} points in {best:.3f} s = {rate:,.0f} points/s "
-              f"(best of {args.repeat}; {ok} status ok, {unsolved} gamma unsolved)")
-        print(f"                 scalar baseline : {args.baseline_points} points = {base:,.0f} points/s"
-              f"   -> speed-up x{rate / base:,.0f}")
+
+    print("\n## throughput, one thread (points/s/core)")
+    print(f"{'approximation':34s} {'points':>9s} {'points/s':>12s} {'baseline':>10s} {'speed-up':>9s}  status")
+    rows = [("Maxwellian HCS (cumulants=False)", dict(cumulants=False), pts, False),
+            ("cumulant HCS (default)", dict(), pts, True)]
+    if not args.skip_solver:
+        rows += [(f"Sonine N = {n} (sonine_order={n})", dict(sonine_order=n), spts, None) for n in (2, 4, 6, 10)]
+        rows += [(f"Sonine HCS K = {k} (hcs_order={k})", dict(hcs_order=k), spts, None) for k in (2, 3)]
+    single = {}
+    for label, opts, p, cum in rows:
+        rate, t, ok, unsolved = throughput(p, args.repeat if p is pts else min(args.repeat, 2), 1, **opts)
+        single[label] = rate
+        if cum is None:
+            base_text, speed = "", ""
+        else:
+            base = baseline(sub, cum)
+            base_text, speed = f"{base:10,.0f}", f"x{rate / base:,.0f}"
+        print(f"{label:34s} {p['x1'].size:9d} {rate:12,.0f} {base_text:>10s} {speed:>9s}  "
+              f"{ok} ok, {unsolved} gamma unsolved")
+    if not args.skip_solver:
+        print(f"(baseline: {args.baseline_points} points, scalar Python + scipy, same formulas)")
+
+    print("\n## threads (GMD06 models)")
+    for label, opts in (("Maxwellian HCS (cumulants=False)", dict(cumulants=False)), ("cumulant HCS (default)", {})):
+        one = single[label]
+        for threads in sorted({2, cores} - {1}):
+            rate, t, ok, _ = throughput(pts, args.repeat, threads, **opts)
+            print(f"{label:34s} threads={threads}: {rate:12,.0f} points/s  (threads=1: {one:,.0f}; "
+                  f"speed-up x{rate / one:.2f}, {rate / threads:,.0f} points/s/thread)")
+
+    print("\n## latency of one call (default model, after warm-up)")
+    t_point = latency(lambda: granmix.point(4.0, 1.0, 0.2, alpha=0.9), 20_000, args.repeat)
+    t_point3 = latency(lambda: granmix.point(4.0, 1.0, 0.2, 0.8, 0.9, 0.85, m2=2.0, T=0.5), 20_000, args.repeat)
+    t_eval = latency(lambda: granmix.evaluate(4.0, 1.0, 0.2, alpha=0.9, threads=1), 300, args.repeat)
+    t_njit = njit_latency(200_000, args.repeat)
+    print(f"granmix.point(4.0, 1.0, 0.2, alpha=0.9)                    {t_point * 1e6:8.2f} us")
+    print(f"granmix.point(4.0, 1.0, 0.2, 0.8, 0.9, 0.85, m2=2.0, T=0.5)  {t_point3 * 1e6:8.2f} us")
+    print(f"granmix.evaluate(4.0, 1.0, 0.2, alpha=0.9, threads=1)       {t_eval * 1e6:8.2f} us")
+    print(f"kernel.point_function() called from a numba loop             {t_njit * 1e6:8.2f} us")
 
 
 if __name__ == "__main__":
