@@ -82,22 +82,39 @@ def scalar_point(mu, om, x1, a11, a22, a12, cum, d=3):
 
 
 def best_time(fn, repeat):
-    best = math.inf
+    """Best wall time of ``repeat`` runs, the process CPU time of that run, and its result."""
+    best, cpu = math.inf, math.nan
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         out = fn()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
+        t, c = time.perf_counter() - t0, time.process_time() - c0
+        if t < best:
+            best, cpu = t, c
+    return best, cpu, out
 
 
 def throughput(pts, repeat, threads, **opts):
     n = pts["x1"].size
     granmix.evaluate(**{k: v[:10] for k, v in pts.items()}, threads=1, **opts)  # compile / load the cache
-    t, r = best_time(lambda: granmix.evaluate(**pts, threads=threads, **opts), repeat)
+    t, cpu, r = best_time(lambda: granmix.evaluate(**pts, threads=threads, **opts), repeat)
     status = r["status"].values
     ok = int(np.sum(status == 0))
     unsolved = int(np.sum(status & granmix.status.GAMMA_UNSOLVED != 0))
-    return n / t, t, ok, unsolved
+    return n / t, cpu / t, ok, unsolved
+
+
+def kernel_throughput(pts, repeat, threads, **opts):
+    """Points/s of the compiled batch loop alone (kernel.run_batch: no validation, no Dataset)."""
+    from granmix import inputs
+    from granmix.models import Approximation
+
+    approx = Approximation.resolve(**opts)
+    batch = inputs.prepare({**pts, "m2": 1.0, "sigma2": 1.0, "n": 1.0, "T": 1.0})
+    cols, valid = batch.columns(), batch.valid.reshape(-1)
+    out = np.empty((valid.size, len(kernel.OUTPUTS)))
+    code = np.empty(valid.size, dtype=np.int64)
+    t, cpu, _ = best_time(lambda: kernel.run_batch(approx, cols, valid, out, code, threads=threads), repeat)
+    return valid.size / t, cpu / t
 
 
 def baseline(sub, cum):
@@ -169,7 +186,7 @@ def main():
         rows += [(f"Sonine HCS K = {k} (hcs_order={k})", dict(hcs_order=k), spts, None) for k in (2, 3)]
     single = {}
     for label, opts, p, cum in rows:
-        rate, t, ok, unsolved = throughput(p, args.repeat if p is pts else min(args.repeat, 2), 1, **opts)
+        rate, _, ok, unsolved = throughput(p, args.repeat if p is pts else min(args.repeat, 2), 1, **opts)
         single[label] = rate
         if cum is None:
             base_text, speed = "", ""
@@ -181,13 +198,16 @@ def main():
     if not args.skip_solver:
         print(f"(baseline: {args.baseline_points} points, scalar Python + scipy, same formulas)")
 
-    print("\n## threads (GMD06 models)")
+    print("\n## threads (GMD06 models): evaluate, and the compiled loop alone (kernel.run_batch)")
+    print("(cores used = process CPU time / wall time: below the thread count when other jobs hold the cores)")
     for label, opts in (("Maxwellian HCS (cumulants=False)", dict(cumulants=False)), ("cumulant HCS (default)", {})):
-        one = single[label]
-        for threads in sorted({2, cores} - {1}):
-            rate, t, ok, _ = throughput(pts, args.repeat, threads, **opts)
-            print(f"{label:34s} threads={threads}: {rate:12,.0f} points/s  (threads=1: {one:,.0f}; "
-                  f"speed-up x{rate / one:.2f}, {rate / threads:,.0f} points/s/thread)")
+        for name, fn in (("evaluate", throughput), ("kernel", kernel_throughput)):
+            rates = {}
+            for threads in sorted({1, 2, cores}):
+                res = fn(pts, args.repeat, threads, **opts)
+                rates[threads] = res[0]
+                print(f"{label:34s} {name:8s} threads={threads}: {res[0]:12,.0f} points/s, cores used {res[1]:.2f}"
+                      + (f", speed-up x{res[0] / rates[1]:.2f}" if threads > 1 else ""))
 
     print("\n## latency of one call (default model, after warm-up)")
     t_point = latency(lambda: granmix.point(4.0, 1.0, 0.2, alpha=0.9), 20_000, args.repeat)

@@ -11,7 +11,7 @@ ROOT = Path(granmix.__file__).parent
 # layer of each module (prefix match, longest first); a module may import only modules of its
 # own or a lower layer, and modules of one layer must not import each other in a cycle
 LAYERS = {
-    "granmix._jit": 0, "granmix.status": 0, "granmix.inputs": 0,
+    "granmix._jit": 0, "granmix._dual": 0, "granmix.status": 0, "granmix.inputs": 0,
     "granmix.models": 1,
     "granmix.theory": 2,
     "granmix.analyses": 3,
