@@ -101,10 +101,13 @@ def test_point_equals_evaluate(opts):
                           m2=2.0, sigma2=0.5, n=3.0, T=0.7, **opts)
         assert list(p) == list(granmix.OUTPUT_NAMES)
         assert type(p["status"]) is int and p["status"] == int(r["status"][i])
-        got = np.array([p[k] for k in kernel.OUTPUTS])
-        want = np.array([float(r[k][i]) for k in kernel.OUTPUTS])
-        # the same compiled stages; inlined into another function, so equal to rounding
-        np.testing.assert_allclose(got, want, rtol=1e-13, atol=0, equal_nan=True)
+        for k in kernel.OUTPUTS:
+            # the same compiled stages, inlined into another function: equal to rounding.  k_par_c
+            # (the edge of the unstable band of the longitudinal modes) amplifies rounding
+            # differences by about 1e2 (up to 5e-13 relative seen with the Sonine solver; see
+            # also its ulp sensitivity in tests/test_known_defects.py)
+            rtol = 1e-11 if k == "k_par_c" else 1e-13
+            np.testing.assert_allclose(p[k], float(r[k][i]), rtol=rtol, atol=0, equal_nan=True, err_msg=k)
 
 
 BAD = [dict(alpha=1.5), dict(x1=0.0), dict(mass_ratio="heavy"), dict(alpha11=True, alpha22=0.9, alpha12=0.9),

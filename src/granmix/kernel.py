@@ -272,7 +272,7 @@ def resolve_threads(threads=None) -> int:
     >>> resolve_threads(0)
     Traceback (most recent call last):
     ...
-    ValueError: invalid threads=0: must be an integer >= 1
+    ValueError: invalid threads=0: must be an integer in [1, inf)
     """
     from .inputs import check_int
 
@@ -283,9 +283,9 @@ def resolve_threads(threads=None) -> int:
         try:
             threads = int(env)
         except ValueError:
-            raise ValueError(f"invalid {THREADS_ENV}={env!r}: must be an integer >= 1") from None
+            raise ValueError(f"invalid {THREADS_ENV}={env!r}: must be an integer in [1, inf)") from None
         if threads < 1:
-            raise ValueError(f"invalid {THREADS_ENV}={env!r}: must be an integer >= 1")
+            raise ValueError(f"invalid {THREADS_ENV}={env!r}: must be an integer in [1, inf)")
         return threads
     return check_int("threads", threads, 1)
 
