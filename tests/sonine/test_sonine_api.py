@@ -157,3 +157,18 @@ def test_truncation_error_needs_an_order():
         granmix.evaluate(1.0, 1.0, 0.3, alpha=0.9, truncation_error=True)
     with pytest.raises(ValueError, match="truncation_error"):
         granmix.evaluate(1.0, 1.0, 0.3, alpha=0.9, sonine_order=3, truncation_error="yes")
+
+
+def test_truncation_estimates_are_the_same_on_the_dask_and_threaded_paths():
+    xr = pytest.importorskip("xarray")
+    pytest.importorskip("dask")
+    alpha = np.linspace(0.5, 1.0, 6)
+    eager = granmix.evaluate(4, 1, 0.2, alpha=alpha, sonine_order=4, truncation_error=True, threads=2)
+    lazy = granmix.evaluate(4, 1, 0.2, alpha=xr.DataArray(alpha, dims="alpha").chunk(3), sonine_order=4,
+                            truncation_error=True)
+    serial = granmix.evaluate(4, 1, 0.2, alpha=alpha, sonine_order=4, truncation_error=True, threads=1)
+    lazy = lazy.compute()
+    for name in ("status", "kappa", "kappa_truncation", "D_truncation"):
+        np.testing.assert_array_equal(eager[name].values, serial[name].values)
+        np.testing.assert_array_equal(lazy[name].values, serial[name].values)
+    assert "sonine_unconverged" in str(serial["status_text"].values[0])
