@@ -246,10 +246,12 @@ def _residual_slope(s, m, d, cum):
 _NEWTON_MAXIT = 40
 _NEWTON_MAXSTEP = 2.0     # largest Newton step in ln(gamma)
 _NEWTON_STEPTOL = 1e-11   # converged when a step is below this (relative to max(1, |s|))
+_START_STEPTOL = 1e-3     # the Maxwellian root as the start of the cumulant solve only: its error, ~ (1e-3)^2, is
+                          # removed by the cumulant Newton iteration, so more digits of the start buy nothing
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _newton_log_gamma(s0, m, d, cum):
+def _newton_log_gamma(s0, m, d, cum, steptol):
     """Safeguarded Newton iteration for the root of zeta1* = zeta2* in s = ln(gamma), from s0.
 
     Each iterate updates a bracket (the last s with a negative and with a positive residual);
@@ -257,9 +259,10 @@ def _newton_log_gamma(s0, m, d, cum):
     the bracket; before there is a bracket, steps are limited to ``_NEWTON_MAXSTEP`` (and a
     wrong slope gives a step of that length towards the sign change, since the residual goes
     from -inf to +inf).  Without convergence in ``_NEWTON_MAXIT`` steps (``ok = False``) the
-    caller falls back to bracketing and Brent's method (:func:`_solve_log_gamma`).  Converged when a step is below ``_NEWTON_STEPTOL``
-    (relative): the error of the returned iterate is then of the order of the square of
-    that step, far below rounding.  Returns ``(s, ok)``.
+    caller falls back to bracketing and Brent's method (:func:`_solve_log_gamma`).  Converged when a step is below ``steptol``
+    (relative; ``_NEWTON_STEPTOL`` for a root that is returned): the error of the returned
+    iterate is then of the order of the square of that step, far below rounding.  Returns
+    ``(s, ok)``.
     """
     s = s0
     lo = -math.inf  # last s with a negative residual
@@ -279,7 +282,7 @@ def _newton_log_gamma(s0, m, d, cum):
         bracketed = math.isfinite(a) and math.isfinite(b)
         step = -f / fp
         s_new = s + step
-        if fp > 0.0 and abs(step) <= _NEWTON_STEPTOL * max(1.0, abs(s)):
+        if fp > 0.0 and abs(step) <= steptol * max(1.0, abs(s)):
             return s_new, True
         if bracketed:
             if not (fp > 0.0 and a <= s_new <= b):
@@ -351,12 +354,12 @@ def gmd06_hcs_stage(m, d, hcs_order, equipartition):
     if equipartition or elastic:
         gamma = 1.0
     else:
-        s, ok = _newton_log_gamma(0.0, m, d, False)
+        s, ok = _newton_log_gamma(0.0, m, d, False, _START_STEPTOL if cum else _NEWTON_STEPTOL)
         if not ok:
             s, ok = _solve_log_gamma(0.0, 0.25, m, d, False)
         if ok and cum:
             s_max = s
-            s, ok = _newton_log_gamma(s_max, m, d, True)
+            s, ok = _newton_log_gamma(s_max, m, d, True, _NEWTON_STEPTOL)
             if not ok:
                 s, ok = _solve_log_gamma(s_max, 0.02, m, d, True)
         if not ok or not math.isfinite(s):
