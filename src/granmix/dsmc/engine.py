@@ -16,6 +16,9 @@ __all__ = ["HomogeneousDSMC", "MomentumDriftError", "beta_d", "DRIFT_TOL"]
 DRIFT_TOL = 1e-12
 
 
+_NO_FLUXES = np.empty((0, 1))
+
+
 class MomentumDriftError(AssertionError):
     """Total momentum was not conserved to floating-point accuracy."""
 
@@ -132,16 +135,23 @@ class HomogeneousDSMC:
         return self.v0fac * math.sqrt(self.temperature())
 
     # -------------------------------------------------------------- dynamics
-    def advance(self, nsteps: int, ds: float) -> np.ndarray:
+    def advance(self, nsteps: int, ds: float, fluxes: np.ndarray | None = None) -> np.ndarray:
         """Run ``nsteps`` steps of scaled length ``ds``; return the per-step series
-        (columns :data:`kernel.SERIES_COLS`).  Raises :class:`MomentumDriftError`."""
+        (columns :data:`kernel.SERIES_COLS`).  With ``fluxes`` (shape
+        ``(nsteps, 2d + 5)``), the centre-of-mass fluxes of :func:`kernel.advance`
+        are recorded every step (transport experiments).  Raises
+        :class:`MomentumDriftError`."""
         series = np.empty((int(nsteps), K.NCOLS))
         if nsteps <= 0:
             return series
+        if fluxes is None:
+            fluxes = _NO_FLUXES
+        elif self.tracer:
+            raise ValueError("flux recording is not available in the tracer mode")
         nbad = K.advance(self.rs, self.v, self.n1, self.m, self.sigp, self.alpha, self.beta,
                          self.volume, self.gmax, self.clock, int(nsteps), float(ds),
                          self.nu_pref, self.v0fac, self.tracer, self.track, self.pos,
-                         self.tlast, series, 0, DRIFT_TOL)
+                         self.tlast, series, 0, DRIFT_TOL, fluxes)
         if nbad:
             raise MomentumDriftError(
                 f"total momentum drift exceeded {DRIFT_TOL:g} (relative) in {nbad} "

@@ -57,6 +57,8 @@ SERIES_COLS = (
     "ncoll",      # accepted collisions in this step
     "ncand",      # candidates processed in this step
     "pdiag",      # (P_xx + P_yy) / (2 n T)
+    "v6_1",       # <|v|^6> per species (internal units)
+    "v6_2",
 )
 NCOLS = len(SERIES_COLS)
 COL = {name: k for k, name in enumerate(SERIES_COLS)}
@@ -296,11 +298,12 @@ def ntc_step(rs, v, n1, m, sigp, alpha, beta, volume, gmax, clock, dtau, tracer,
 
 @njit(cache=True)
 def _species_sums(v, lo, hi, out, base):
-    """Per-species sums over p in [lo, hi): out[base + 0..d-1] += sum v,
-    S2, S4, sum vx vy, sum (vx^2 + vy^2) at base + d .. base + d + 3."""
+    """Per-species sums over p in [lo, hi): out[base + 0..d-1] = sum v,
+    S2, S4, sum vx vy, sum (vx^2 + vy^2), S6 at base + d .. base + d + 4."""
     d = v.shape[1]
     s2 = 0.0
     s4 = 0.0
+    s6 = 0.0
     sxy = 0.0
     sdg = 0.0
     if d == 3:
@@ -316,8 +319,10 @@ def _species_sums(v, lo, hi, out, base):
             pz += z
             a = x * x + y * y
             w = a + z * z
+            w2 = w * w
             s2 += w
-            s4 += w * w
+            s4 += w2
+            s6 += w2 * w
             sxy += x * y
             sdg += a
         out[base] = px
@@ -332,8 +337,10 @@ def _species_sums(v, lo, hi, out, base):
             px += x
             py += y
             w = x * x + y * y
+            w2 = w * w
             s2 += w
-            s4 += w * w
+            s4 += w2
+            s6 += w2 * w
             sxy += x * y
             sdg += w
         out[base] = px
@@ -342,18 +349,19 @@ def _species_sums(v, lo, hi, out, base):
     out[base + d + 1] = s4
     out[base + d + 2] = sxy
     out[base + d + 3] = sdg
+    out[base + d + 4] = s6
 
 
 @njit(cache=True)
 def moments(v, n1, m, tracer, out):
-    """Reductions over the particles.  ``out`` (length d + 7) receives
+    """Reductions over the particles.  ``out`` (length d + 9) receives
     [P_0..P_{d-1} (system momentum), sum m v^2 (system), S2_1, S4_1, S2_2, S4_2,
-    sum m vx vy (system), sum m (vx^2 + vy^2) (system)], where the "system" is all
-    particles, or the bath only in the tracer mode, S2_i = sum_i |v|^2 and
-    S4_i = sum_i |v|^4."""
+    sum m vx vy (system), sum m (vx^2 + vy^2) (system), S6_1, S6_2], where the
+    "system" is all particles, or the bath only in the tracer mode,
+    S2_i = sum_i |v|^2, S4_i = sum_i |v|^4 and S6_i = sum_i |v|^6."""
     n = v.shape[0]
     d = v.shape[1]
-    nb = d + 4
+    nb = d + 5
     buf = np.zeros(2 * nb)
     _species_sums(v, 0, n1, buf, 0)
     _species_sums(v, n1, n, buf, nb)
@@ -368,6 +376,139 @@ def moments(v, n1, m, tracer, out):
     out[d + 4] = buf[nb + d + 1]
     out[d + 5] = w1 * buf[d + 2] + w2 * buf[nb + d + 2]
     out[d + 6] = w1 * buf[d + 3] + w2 * buf[nb + d + 3]
+    out[d + 7] = buf[d + 4]
+    out[d + 8] = buf[nb + d + 4]
+
+
+@njit(cache=True)
+def _raw_sums(v, lo, hi, mass, acc):
+    """One pass over particles [lo, hi) of mass ``mass``: acc[0:d] += m sum v,
+    acc[d] += m S2, acc[d+1] += S2, acc[d+2] += S4, acc[d+3] += S6,
+    acc[d+4 : 2d+4] += m sum v^2 v_a, acc[2d+4 : 2d+4+d*d] += m sum v_a v_b."""
+    d = v.shape[1]
+    if d == 3:
+        px = py = pz = 0.0
+        s2 = s4 = s6 = 0.0
+        qx = qy = qz = 0.0
+        txx = tyy = tzz = txy = txz = tyz = 0.0
+        for p in range(lo, hi):
+            x = v[p, 0]
+            y = v[p, 1]
+            z = v[p, 2]
+            w = x * x + y * y + z * z
+            w2 = w * w
+            px += x
+            py += y
+            pz += z
+            s2 += w
+            s4 += w2
+            s6 += w2 * w
+            qx += w * x
+            qy += w * y
+            qz += w * z
+            txx += x * x
+            tyy += y * y
+            tzz += z * z
+            txy += x * y
+            txz += x * z
+            tyz += y * z
+        acc[0] += mass * px
+        acc[1] += mass * py
+        acc[2] += mass * pz
+        acc[d + 4] += mass * qx
+        acc[d + 5] += mass * qy
+        acc[d + 6] += mass * qz
+        b = 2 * d + 4
+        acc[b + 0] += mass * txx
+        acc[b + 1] += mass * txy
+        acc[b + 2] += mass * txz
+        acc[b + 3] += mass * txy
+        acc[b + 4] += mass * tyy
+        acc[b + 5] += mass * tyz
+        acc[b + 6] += mass * txz
+        acc[b + 7] += mass * tyz
+        acc[b + 8] += mass * tzz
+    else:
+        px = py = 0.0
+        s2 = s4 = s6 = 0.0
+        qx = qy = 0.0
+        txx = tyy = txy = 0.0
+        for p in range(lo, hi):
+            x = v[p, 0]
+            y = v[p, 1]
+            w = x * x + y * y
+            w2 = w * w
+            px += x
+            py += y
+            s2 += w
+            s4 += w2
+            s6 += w2 * w
+            qx += w * x
+            qy += w * y
+            txx += x * x
+            tyy += y * y
+            txy += x * y
+        acc[0] += mass * px
+        acc[1] += mass * py
+        acc[d + 4] += mass * qx
+        acc[d + 5] += mass * qy
+        b = 2 * d + 4
+        acc[b + 0] += mass * txx
+        acc[b + 1] += mass * txy
+        acc[b + 2] += mass * txy
+        acc[b + 3] += mass * tyy
+    acc[d] += mass * s2
+    acc[d + 1] += s2
+    acc[d + 2] += s4
+    acc[d + 3] += s6
+
+
+@njit(cache=True)
+def moments_fluxes(v, n1, m, out, fsum):
+    """Fused single pass (no tracer mode): the reductions of :func:`moments` into
+    ``out`` and, into ``fsum`` (length 2d + 3), the sums relative to the
+    centre-of-mass velocity u = P/M, w = v - u (internal units):
+    [sum_{species 1} m1 w_a (a < d), sum_p (m_p/2)|w|^2 w_a (a < d),
+    sum_p m_p w_x w_y, sum_p m_p |w|^2, number of particles].  The centring is done
+    algebraically from the uncentred sums (u is small compared with the thermal
+    speed, so there is no significant cancellation)."""
+    n = v.shape[0]
+    d = v.shape[1]
+    na = 2 * d + 4 + d * d
+    a1 = np.zeros(na)
+    a2 = np.zeros(na)
+    _raw_sums(v, 0, n1, m[0], a1)
+    _raw_sums(v, n1, n, m[1], a2)
+    mtot = n1 * m[0] + (n - n1) * m[1]
+    u = np.empty(d)
+    for k in range(d):
+        out[k] = a1[k] + a2[k]
+        u[k] = out[k] / mtot
+    e2 = a1[d] + a2[d]
+    out[d] = e2
+    out[d + 1] = a1[d + 1]
+    out[d + 2] = a1[d + 2]
+    out[d + 3] = a2[d + 1]
+    out[d + 4] = a2[d + 2]
+    b = 2 * d + 4
+    out[d + 5] = a1[b + 1] + a2[b + 1]                      # sum m vx vy
+    out[d + 6] = a1[b] + a2[b] + a1[b + d + 1] + a2[b + d + 1]  # sum m (vx^2 + vy^2)
+    out[d + 7] = a1[d + 3]
+    out[d + 8] = a2[d + 3]
+    u2 = 0.0
+    for k in range(d):
+        u2 += u[k] * u[k]
+    m1tot = n1 * m[0]
+    for a in range(d):
+        fsum[a] = a1[a] - m1tot * u[a]
+        tu = 0.0
+        for c in range(d):
+            tu += u[c] * (a1[b + a * d + c] + a2[b + a * d + c])
+        qa = a1[d + 4 + a] + a2[d + 4 + a]
+        fsum[d + a] = 0.5 * (qa - u[a] * e2 - 2.0 * tu + 2.0 * mtot * u2 * u[a])
+    fsum[2 * d] = a1[b + 1] + a2[b + 1] - mtot * u[0] * u[1]
+    fsum[2 * d + 1] = e2 - mtot * u2
+    fsum[2 * d + 2] = n
 
 
 @njit(cache=True)
@@ -401,9 +542,22 @@ def record_tracers(v, n1, pos, tlast, tau, u0, inv_v0):
     return msd / n1, vc / n1
 
 
+@njit(cache=True, inline="always")
+def _thermal_energy(mom, d, msys):
+    """Kinetic energy of the system relative to its centre of mass,
+    (sum m v^2 - |P|^2/M)/2: the temperature, the time step and the cooling rate
+    refer to the peculiar velocities (the centre-of-mass velocity is zero to
+    round-off in the HCS; perturbations of the transport experiments may carry
+    momentum)."""
+    p2 = 0.0
+    for k in range(d):
+        p2 += mom[k] * mom[k]
+    return 0.5 * (mom[d] - p2 / msys)
+
+
 @njit(cache=True)
 def advance(rs, v, n1, m, sigp, alpha, beta, volume, gmax, clock, nsteps, ds_target,
-            nu_pref, v0fac, tracer, track, pos, tlast, series, row0, drift_tol):
+            nu_pref, v0fac, tracer, track, pos, tlast, series, row0, drift_tol, frec):
     """Run ``nsteps`` NTC steps, each of scaled length ~``ds_target``.
 
     Scaled time: ds = nu_pref * v0(T_sys) * dtau with v0 = v0fac * sqrt(T_sys),
@@ -411,18 +565,23 @@ def advance(rs, v, n1, m, sigp, alpha, beta, volume, gmax, clock, nsteps, ds_tar
     v0 before/after the step (exact for exponential cooling inside the step).
     Velocities are rescaled to T_sys = 1 whenever T_sys < 0.8 (tracked positions are
     flushed first; displacements are invariant under this rescaling, see docs).
-    Writes one row of ``series`` per step starting at ``row0``.  Returns the number
-    of steps whose momentum drift exceeded ``drift_tol`` (0 if all fine).
+    Writes one row of ``series`` per step starting at ``row0``.  If ``frec`` has
+    rows (transport experiments, not in the tracer mode), row ``row0 + st`` receives
+    [s, log of the accumulated velocity scale, then the centre-of-mass flux sums of
+    :func:`moments_fluxes`].  Returns
+    the number of steps whose momentum drift exceeded ``drift_tol`` (0 if all fine).
     """
     n = v.shape[0]
     d = v.shape[1]
     n2 = n - n1
-    mom = np.empty(d + 7)
+    mom = np.empty(d + 9)
+    fsum = np.empty(2 * d + 3)
+    record = frec.shape[0] > 0 and not tracer
     dummy_log = np.empty((1, 3))
     nsys = n2 if tracer else n
     msys = n2 * m[1] + (0.0 if tracer else n1 * m[0])
     moments(v, n1, m, tracer, mom)
-    esys = 0.5 * mom[d]
+    esys = _thermal_energy(mom, d, msys)
     pprev = mom[:d].copy()
     ucm = np.zeros(d)
     nbad = 0
@@ -450,7 +609,7 @@ def advance(rs, v, n1, m, sigp, alpha, beta, volume, gmax, clock, nsteps, ds_tar
             clock[CLK_NRESCALE] += 1
             clock[CLK_LOGSCALE] += math.log(fac)
             moments(v, n1, m, tracer, mom)
-            esys = 0.5 * mom[d]
+            esys = _thermal_energy(mom, d, msys)
             tsys = 2.0 * esys / (nsys * d)
             for k in range(d):
                 pprev[k] = mom[k]
@@ -458,8 +617,11 @@ def advance(rs, v, n1, m, sigp, alpha, beta, volume, gmax, clock, nsteps, ds_tar
         dtau = ds_target / (nu_pref * v0b)
         ncand, ncoll, de = ntc_step(rs, v, n1, m, sigp, alpha, beta, volume, gmax, clock,
                                     dtau, tracer, track, pos, tlast, dummy_log, 0)
-        moments(v, n1, m, tracer, mom)
-        e_after = 0.5 * mom[d]
+        if record:
+            moments_fluxes(v, n1, m, mom, fsum)
+        else:
+            moments(v, n1, m, tracer, mom)
+        e_after = _thermal_energy(mom, d, msys)
         # collisional log-decrement from the exact dissipated energy
         dlnT = -math.log((esys - de) / esys) if de > 0.0 else 0.0
         v0a = v0b * math.sqrt((esys - de) / esys)
@@ -495,6 +657,14 @@ def advance(rs, v, n1, m, sigp, alpha, beta, volume, gmax, clock, nsteps, ds_tar
         series[row, 9] = ncoll
         series[row, 10] = ncand
         series[row, 11] = 0.5 * mom[d + 6] / (nsys * tsys_after)
+        series[row, 12] = mom[d + 7] / max(n1, 1)
+        series[row, 13] = mom[d + 8] / n2
+        if record:
+            # transport experiments: fluxes relative to the centre of mass
+            frec[row, 0] = clock[CLK_S]
+            frec[row, 1] = clock[CLK_LOGSCALE]
+            for k in range(2 * d + 3):
+                frec[row, 2 + k] = fsum[k]
     return nbad
 
 
