@@ -26,7 +26,7 @@ from . import kernel as K
 from ._params import MixtureParams, check_int, check_positive, validate_mixture
 from .engine import DRIFT_TOL, HomogeneousDSMC, _as_seedseq
 from .reference import maxwellian_phi, sonine_phi, zeta_star_maxwellian_bath
-from .stats import jackknife, mean_stderr
+from .stats import correlated_mean_stderr, jackknife, mean_stderr
 
 __all__ = ["simulate_hcs", "measure_tracer_diffusion", "measure_shear_viscosity",
            "run_ensemble", "NU0_DEFINITION"]
@@ -98,19 +98,45 @@ def _check_run_args(particles, runs, seed):
 
 
 # ------------------------------------------------------------------------------ HCS
+HCS_QUANTITIES = ("gamma", "c1", "c2", "a3_1", "a3_2", "zeta", "T1", "T2")
+
+
+def _hcs_step_series(ser: np.ndarray, d: int, m1: float, m2: float, n1: int, n2: int,
+                     tracer: bool) -> dict:
+    """Per-step values of the HCS quantities from the kernel series: gamma = T1/T2,
+    c_i = 2 a_2 = 2 (<V^4>_i/(d(d+2)(T_i/m_i)^2) - 1), a_3 from <V^6>_i
+    (a_3 = 1 + 3 a_2 - <V^6>/(d(d+2)(d+4)(T_i/m_i)^3), granmix.dsmc.sonine), the
+    collisional log-decrement of T per unit s, T_i/T."""
+    T1, T2 = ser[:, K.COL["T1"]], ser[:, K.COL["T2"]]
+    out = {"gamma": T1 / T2}
+    for i, (T, m) in enumerate(((T1, m1), (T2, m2)), start=1):
+        a2 = ser[:, K.COL[f"v4_{i}"]] / (d * (d + 2) * (T / m) ** 2) - 1.0
+        out[f"c{i}"] = 2.0 * a2
+        out[f"a3_{i}"] = 1.0 + 3.0 * a2 - ser[:, K.COL[f"v6_{i}"]] / (
+            d * (d + 2) * (d + 4) * (T / m) ** 3)
+    out["zeta"] = ser[:, K.COL["dlnT"]] / ser[:, K.COL["ds"]]
+    Tsys = T2 if tracer else (n1 * T1 + n2 * T2) / (n1 + n2)
+    out["T1"] = T1 / Tsys
+    out["T2"] = T2 / Tsys
+    return out
+
+
 def _hcs_task(pd: dict, particles: int, ss, tracer: bool, tracers, transient: float,
               duration: float, ds: float, blocks: int, hist_every: int,
-              edges: np.ndarray) -> dict:
+              edges: np.ndarray, start_gamma: float | None = None) -> dict:
     t0 = time.perf_counter()
     p = _params_from_dict(pd)
     d = p.dimension
     sim = HomogeneousDSMC(p, particles, ss, tracer=tracer, tracers=tracers)
+    if start_gamma is not None:
+        sim.v[:sim.n1] *= math.sqrt(start_gamma)     # T1 = start_gamma T2 initially
     sim.advance(_nsteps(transient, ds), ds)
     coll0, s0 = sim.collisions, sim.s
     nmeas = _nsteps(duration, ds)
     per_block = max(1, nmeas // blocks)
     nb = len(edges) - 1
-    out = {k: np.empty(blocks) for k in ("gamma", "c1", "c2", "zeta", "T1", "T2")}
+    out = {k: np.empty(blocks) for k in HCS_QUANTITIES}
+    steps = {k: [] for k in HCS_QUANTITIES}
     hist = np.zeros((blocks, 2, nb))
     nhist = np.zeros(blocks)
     m1, m2 = p.m1, p.m2
@@ -125,14 +151,12 @@ def _hcs_task(pd: dict, particles: int, ss, tracer: bool, tracers, transient: fl
             sim.speed_histogram(2, edges, hist[b, 1])
             nhist[b] += 1
         ser = np.concatenate(rows)
-        T1, T2 = ser[:, K.COL["T1"]], ser[:, K.COL["T2"]]
-        out["gamma"][b] = np.mean(T1 / T2)
-        out["c1"][b] = np.mean(2 * (ser[:, K.COL["v4_1"]] / (d * (d + 2) * (T1 / m1) ** 2) - 1))
-        out["c2"][b] = np.mean(2 * (ser[:, K.COL["v4_2"]] / (d * (d + 2) * (T2 / m2) ** 2) - 1))
+        st = _hcs_step_series(ser, d, m1, m2, sim.n1, sim.n2, tracer)
+        for key in HCS_QUANTITIES:
+            out[key][b] = np.mean(st[key])
+            steps[key].append(st[key])
         out["zeta"][b] = ser[:, K.COL["dlnT"]].sum() / ser[:, K.COL["ds"]].sum()
-        Tsys = T2 if tracer else (sim.n1 * T1 + sim.n2 * T2) / sim.n
-        out["T1"][b] = np.mean(T1 / Tsys)
-        out["T2"][b] = np.mean(T2 / Tsys)
+    out["steps"] = {k: np.concatenate(v) for k, v in steps.items()}
     out.update(hist=hist, nhist=nhist, n1=sim.n1, n2=sim.n2, max_drift=sim.max_drift,
                coll_per_particle=2.0 * (sim.collisions - coll0) / sim.n,
                s_measured=sim.s - s0, candidates=sim.candidates, collisions=sim.collisions,
@@ -158,9 +182,13 @@ def simulate_hcs(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: float = 0
     for equal species).  With ``tracer=True`` species 1 are test particles (x1 -> 0).
 
     Returns a Dataset with ``gamma`` (= T1/T2), ``c1``, ``c2`` (fourth cumulants,
-    <V^4>_i = d(d+2)(T_i/m_i)^2 (1 + c_i/2)), ``zeta_star`` (= zeta/nu0),
-    ``T1_over_T``, ``T2_over_T``, each with ``*_err`` (pooled block standard errors
-    over ``runs * blocks`` blocks), and the scaled velocity distributions
+    <V^4>_i = d(d+2)(T_i/m_i)^2 (1 + c_i/2), i.e. c_i = 2 a_2), ``a3_1``, ``a3_2``
+    (sixth-moment Sonine coefficients, a_3 = 1 + 3 a_2 - <V^6>/<V^6>_M, see
+    :mod:`granmix.dsmc.sonine`), ``zeta_star`` (= zeta/nu0), ``T1_over_T``,
+    ``T2_over_T``, each with ``*_err`` (standard error from batch means whose length
+    is set by the measured integrated autocorrelation time ``*_tau``, >= 10 tau;
+    ``*_err_blocks`` is the plain error over the ``runs * blocks`` blocks), and the
+    scaled velocity distributions
     ``phi`` (species, c) with c = |V|/sqrt(2 T_i/m_i) next to ``phi_maxwell`` and
     ``phi_sonine`` (first-Sonine form with the measured c_i).
     """
@@ -187,15 +215,23 @@ def simulate_hcs(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: float = 0
                        executor, max_workers, progress)
     wall = time.perf_counter() - t0
 
-    def pooled(key):
-        return mean_stderr(np.concatenate([r[key] for r in res]))
-
     data = {}
-    for key, name in (("gamma", "gamma"), ("c1", "c1"), ("c2", "c2"),
-                      ("zeta", "zeta_star"), ("T1", "T1_over_T"), ("T2", "T2_over_T")):
-        m, e = pooled(key)
+    corr = {}
+    for key, name in (("gamma", "gamma"), ("c1", "c1"), ("c2", "c2"), ("a3_1", "a3_1"),
+                      ("a3_2", "a3_2"), ("zeta", "zeta_star"), ("T1", "T1_over_T"),
+                      ("T2", "T2_over_T")):
+        blk = np.concatenate([r[key] for r in res])
+        m, e_blk = mean_stderr(blk)
+        cs = correlated_mean_stderr([r["steps"][key] for r in res])
+        corr[name] = cs
+        # errors from the measured correlation time (batches of >= 10 tau); the plain
+        # block error and the correlation time are reported beside it
         data[name] = ((), m)
-        data[name + "_err"] = ((), e)
+        data[name + "_err"] = ((), cs["err"])
+        data[name + "_err_blocks"] = ((), e_blk)
+        data[name + "_tau"] = ((), cs["tau"] * float(ds),
+                               {"long_name": f"integrated autocorrelation time of {name}",
+                                "units": "scaled time s"})
         data[name + "_blocks"] = (("run", "block"), np.array([r[key] for r in res]))
     # velocity distributions
     centers = 0.5 * (edges[1:] + edges[:-1])
@@ -226,6 +262,11 @@ def simulate_hcs(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: float = 0
         acceptance=float(sum(r["collisions"] for r in res) / max(1, sum(r["candidates"] for r in res))),
         wall_time_s=float(wall), cpu_time_s=float(sum(r["wall"] for r in res)),
         velocity_scale="c = |V| / sqrt(2 T_i / m_i) (species thermal speed)",
+        error_method="batch means over all runs with batches of >= 10 measured integrated "
+                     "autocorrelation times (<name>_tau); <name>_err_blocks: plain block errors",
+        runs_too_short=",".join(k for k, v in corr.items() if v["short"]),
+        a3_definition="f = f_M [1 + a2 S2 + a3 S3 + ...], a3 = 1 + 3 a2 - <V^6>/<V^6>_M, "
+                      "<V^6>_M = d(d+2)(d+4)(T_i/m_i)^3",
     )
     ds_out = xr.Dataset(data, coords={"species": [1, 2], "c": centers,
                                       "c_edges_lo": ("c", edges[:-1]),
