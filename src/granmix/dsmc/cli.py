@@ -24,6 +24,14 @@ app = typer.Typer(add_completion=False, no_args_is_help=True,
                        "equation of a binary granular mixture.")
 
 ALPHAS = (0.5, 0.7, 0.9, 1.0)
+#: theory columns of the DSMC tables: (column name, extra keyword arguments of
+#: granmix.evaluate).  A column whose arguments the installed theory does not accept
+#: shows "n/a".  Adding the high-order theory is one entry, e.g.
+#: ("Sonine N=4, HCS K=2", {"sonine_order": 4, "hcs_order": 2}).
+THEORY_COLUMNS = [
+    ("GMD06", {"cumulants": True}),
+    ("GMD06 Maxwellian ref.", {"cumulants": False}),
+]
 #: mole fraction passed to the theory for the tracer limit x1 -> 0
 TRACER_X1 = 1e-6
 
@@ -147,8 +155,9 @@ def hcs(
     except ValueError as exc:
         _fail(str(exc))
     wall = time.perf_counter() - t0
-    names = ["gamma", "c1", "c2", "zeta_star", "T1_over_T", "T2_over_T"]
-    result = {k: {"value": float(ds[k]), "err": float(ds[k + "_err"])} for k in names}
+    names = ["gamma", "c1", "c2", "a3_1", "a3_2", "zeta_star", "T1_over_T", "T2_over_T"]
+    result = {k: {"value": float(ds[k]), "err": float(ds[k + "_err"]),
+                  "tau": float(ds[k + "_tau"])} for k in names}
     th = None
     if theory:
         a = ds.attrs
@@ -186,6 +195,112 @@ def hcs(
     con.print(f"N={particles} x {runs} runs, {ds.attrs['collisions_per_particle']:.0f} "
               f"collisions/particle measured per run, max momentum drift per step "
               f"{ds.attrs['max_momentum_drift']:.1e}, wall {wall:.1f} s")
+
+
+@app.command("transport")
+def transport(
+    mass_ratio: Annotated[float, typer.Option("--mass-ratio", help="m1/m2 in (0, inf)")] = 1.0,
+    size_ratio: Annotated[float, typer.Option("--size-ratio", help="sigma1/sigma2 in (0, inf)")] = 1.0,
+    x1: Annotated[float, typer.Option("--x1", help="mole fraction of species 1 in (0, 1)")] = 0.5,
+    alpha: Annotated[float, typer.Option("--alpha", help="common restitution coefficient in (0, 1]")] = 1.0,
+    alpha11: Annotated[Optional[float], typer.Option("--alpha11", help="override alpha11")] = None,
+    alpha22: Annotated[Optional[float], typer.Option("--alpha22", help="override alpha22")] = None,
+    alpha12: Annotated[Optional[float], typer.Option("--alpha12", help="override alpha12")] = None,
+    dimension: Annotated[int, typer.Option("--dimension", help="2 (disks) or 3 (spheres)")] = 3,
+    particles: Annotated[int, typer.Option("--particles", help="particles per run")] = 20000,
+    runs: Annotated[int, typer.Option("--runs", help="independent runs (parallel)")] = 4,
+    cycles: Annotated[int, typer.Option("--cycles", help="passes over the experiment groups per run")] = 8,
+    seed: Annotated[int, typer.Option("--seed", help="master seed (>= 0)")] = 0,
+    amplitude: Annotated[float, typer.Option("--amplitude", help="perturbation amplitude in (0, 1]")] = 0.4,
+    extrapolate: Annotated[bool, typer.Option("--extrapolate/--no-extrapolate",
+                                              help="Richardson extrapolation to zero amplitude")] = True,
+    shape_order: Annotated[int, typer.Option("--shape-order", help="basis functions for the HCS-shape derivative (0..6)")] = 3,
+    workers: Annotated[Optional[int], typer.Option("--workers", help="worker processes")] = None,
+    theory: Annotated[bool, typer.Option("--theory/--no-theory", help="add the granmix.evaluate columns")] = False,
+    json_out: Annotated[bool, typer.Option("--json", help="print one JSON object instead of a table")] = False,
+    quiet: Annotated[bool, typer.Option("--quiet", help="no progress bar on stderr")] = False,
+):
+    """All Navier-Stokes transport coefficients (D, Dp, D', D'', L, lambda, eta, kappa,
+    kappa_T, L_p) by DSMC solution of the first-order Chapman-Enskog equations."""
+    from ._params import check_int, check_positive
+
+    try:
+        _check_common(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12,
+                      dimension, particles, runs, seed)
+        check_int("cycles", cycles, 1)
+        check_positive("amplitude", amplitude)
+        if amplitude > 1:
+            raise ValueError(f"amplitude must be in (0, 1], got {amplitude!r}")
+        if not 0 <= shape_order <= 6:
+            raise ValueError(f"shape_order must be an integer in [0, 6], got {shape_order!r}")
+        if workers is not None:
+            check_int("workers", workers, 1)
+        if runs * cycles < 2:
+            raise ValueError("runs * cycles must be >= 2 for the error estimate")
+    except ValueError as exc:
+        _fail(str(exc))
+    from .transport import TRANSPORT_NAMES, measure_transport
+
+    ctx, cb = _progress_bar(1, "DSMC transport tasks", enabled=not quiet)
+    t0 = time.perf_counter()
+    try:
+        with ctx:
+            ds = measure_transport(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1,
+                                   alpha=alpha, alpha11=alpha11, alpha22=alpha22,
+                                   alpha12=alpha12, dimension=dimension, particles=particles,
+                                   runs=runs, cycles=cycles, seed=seed, amplitude=amplitude,
+                                   extrapolate=extrapolate, shape_order=shape_order,
+                                   max_workers=workers, progress=cb)
+    except ValueError as exc:
+        _fail(str(exc))
+    wall = time.perf_counter() - t0
+    payload = {}
+    for k in TRANSPORT_NAMES:
+        payload[k] = float(ds[k])
+        payload[k + "_err"] = float(ds[k + "_err"])
+    for k in ("gamma", "zeta_star", "dzeta_dx1", "dgamma_dx1"):
+        payload[k] = float(ds[k])
+        if k + "_err" in ds:
+            payload[k + "_err"] = float(ds[k + "_err"])
+    th = None
+    if theory:
+        a = ds.attrs
+        th = {name: _theory(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1,
+                            alpha11=a["alpha11"], alpha22=a["alpha22"], alpha12=a["alpha12"],
+                            dimension=dimension, **kw)
+              for name, kw in THEORY_COLUMNS}
+    if json_out:
+        payload["attrs"] = _jsonable(dict(ds.attrs))
+        payload["wall_time_s"] = wall
+        if th is not None:
+            payload["theory"] = _jsonable({n: ({k: v.get(k) for k in TRANSPORT_NAMES}
+                                               if isinstance(v, dict) else v)
+                                           for n, v in th.items()})
+        typer.echo(json.dumps(_jsonable(payload), indent=2))
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    tab = Table(title=f"DSMC transport  mu={mass_ratio:g} omega={size_ratio:g} x1={x1:g} "
+                      f"alpha=({ds.attrs['alpha11']:g},{ds.attrs['alpha22']:g},"
+                      f"{ds.attrs['alpha12']:g}) d={dimension}  (m2 = sigma2 = n = T = 1)")
+    tab.add_column("coefficient")
+    tab.add_column("DSMC", justify="right")
+    tab.add_column("std. error", justify="right")
+    if th is not None:
+        for name, _ in THEORY_COLUMNS:
+            tab.add_column(name, justify="right")
+    for k in TRANSPORT_NAMES:
+        row = [k, f"{payload[k]:.5g}", f"{payload[k + '_err']:.2g}"]
+        if th is not None:
+            for name, _ in THEORY_COLUMNS:
+                v = th[name].get(k) if isinstance(th[name], dict) else None
+                row.append("n/a" if not isinstance(v, float) else f"{v:.5g}")
+        tab.add_row(*row)
+    con = Console()
+    con.print(tab)
+    con.print(f"N={particles} x {runs} runs x {cycles} cycles, {ds.attrs['collisions']:.3g} "
+              f"collisions, CPU {ds.attrs['cpu_time_s']:.0f} s, wall {wall:.0f} s")
 
 
 def _jsonable(obj):
