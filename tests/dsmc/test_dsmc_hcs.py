@@ -98,3 +98,56 @@ def test_input_validation(kw, name, rng):
         simulate_hcs(**{**dict(particles=100, runs=1, duration=1.0), **kw})
     msg = str(exc.value)
     assert name in msg and rng in msg
+
+
+def _single_gas_reference(d, alpha, closure="full"):
+    """(a2, a3) of the one-component HCS, reference (computed in this repository):
+    tests/reference/single_gas_sonine.csv (untruncated moment equations E4, E6)."""
+    import csv
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "reference" / "single_gas_sonine.csv"
+    with open(path) as fh:
+        rows = list(csv.DictReader(ln for ln in fh if not ln.startswith("#")))
+    for r in rows:
+        if int(r["dimension"]) == d and r["closure"] == closure and float(r["alpha"]) == alpha:
+            return float(r["a2"]), float(r["a3"])
+    raise KeyError((d, alpha, closure))
+
+
+@pytest.mark.parametrize("d", [3, 2])
+def test_a3_one_component(d):
+    """a3 from <V^6> (sixth-moment Sonine coefficient): zero at alpha = 1, negative and
+    close to the two-coefficient moment solution at alpha = 0.5 (a3 is of the same order
+    as a2 there: -0.019 vs 0.045 in d = 3, -0.039 vs 0.065 in d = 2)."""
+    el = simulate_hcs(mass_ratio=1.0, x1=0.5, alpha=1.0, dimension=d, particles=4000, runs=2,
+                      transient=2.0, duration=20.0, max_workers=1, seed=21)
+    for i in (1, 2):
+        assert abs(float(el[f"a3_{i}"])) < 4 * float(el[f"a3_{i}_err"]) + 3e-3
+    ds = simulate_hcs(mass_ratio=1.0, x1=0.5, alpha=0.5, dimension=d, particles=6000, runs=2,
+                      transient=10.0, duration=60.0, max_workers=1, seed=22)
+    a2_ref, a3_ref = _single_gas_reference(d, 0.5)
+    a3 = 0.5 * (float(ds.a3_1) + float(ds.a3_2))
+    assert a3 < 0
+    assert abs(a3 - a3_ref) < 0.5 * abs(a3_ref)
+    # the reported errors come from measured correlation times
+    assert float(ds.gamma_tau) > 0 and float(ds.a3_1_err) > 0
+    assert ds.attrs["runs_too_short"] == "" or "a3" not in ds.attrs["runs_too_short"]
+
+
+def test_mixture_hcs_agrees_with_theory():
+    """A mixture (mu = 2, x1 = 0.2, alpha = 0.9), where DSMC and GMD06 are known to agree
+    (validation campaign in docs/dsmc.md: gamma 0.3 % apart, zeta* equal to 1e-4): the
+    temperature ratio within 1 %, zeta* within 1 % and the cumulants within 0.01 of
+    granmix.evaluate.  An unequal-mass error (e.g. swapped masses: gamma 0.95) or a
+    wrong collision rule fails these bounds."""
+    import granmix
+
+    th = granmix.evaluate(mass_ratio=2.0, size_ratio=1.0, x1=0.2, alpha=0.9)
+    ds = simulate_hcs(mass_ratio=2.0, x1=0.2, alpha=0.9, particles=6000, runs=2,
+                      transient=10.0, duration=40.0, max_workers=1, seed=23)
+    assert float(ds.gamma) == pytest.approx(float(th.gamma), rel=0.01)
+    assert float(ds.gamma) > 1.03                     # heavier species hotter
+    assert float(ds.zeta_star) == pytest.approx(float(th.zeta_star), rel=0.01)
+    for c in ("c1", "c2"):
+        assert abs(float(ds[c]) - float(th[c])) < 0.01

@@ -680,7 +680,7 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
                       transient: float = 20.0, ds: float = 0.1, shape_order: int = 3,
                       composition_step: float | None = None, aux_particles: int | None = None,
                       aux_runs: int | None = None, aux_duration: float = 400.0,
-                      groups: list | None = None, cutoff: float = 0.01,
+                      groups: list | None = None, main_repeat: int = 2, cutoff: float = 0.01,
                       executor: Executor | None = None, max_workers: int | None = None,
                       progress: Callable[[int, int], None] | None = None) -> xr.Dataset:
     r"""All Navier–Stokes transport coefficients of the binary mixture by DSMC.
@@ -719,6 +719,9 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
         on the resolved second half of that range (the long-time relaxation of a
         homogeneous perturbation is governed by the slowest kinetic eigenvalue);
         ``<name>_cutoff_check``: the same cut at twice the levels.
+    groups, main_repeat
+        Experiment groups of a cycle (default :func:`default_groups` with the main
+        vector group repeated ``main_repeat`` times per cycle).
     shape_order : int
         Number of basis functions B_0..B_{K-1} per species used for the composition
         derivative of the HCS shape (inelastic mixtures; 0 drops that part;
@@ -820,8 +823,9 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
 
     # ---- 2. main experiments
     specs = source_specs(p.x1, None if elastic else shape_order)
+    main_repeat = check_int("main_repeat", main_repeat, 1)
     if groups is None:
-        groups = default_groups(d, not elastic, shape_order)
+        groups = default_groups(d, not elastic, shape_order, main_repeat)
     else:
         groups = [list(g) for g in groups]
         for g in groups:
