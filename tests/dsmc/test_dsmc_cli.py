@@ -56,7 +56,8 @@ def test_hcs_table_output():
 
 def test_validation_campaign_small(tmp_path):
     res = run_validation(tmp_path, [2.0], [0.8, 1.0], particles=400, runs=1,
-                         transport=False, workers=1, hcs_duration=4.0, show_progress=False)
+                         transport=False, ce=False, workers=1, hcs_duration=4.0,
+                         show_progress=False)
     assert (tmp_path / "results.json").exists()
     assert (tmp_path / "summary.md").exists()
     assert (tmp_path / "hcs_gamma_cumulants.png").exists()
@@ -66,9 +67,48 @@ def test_validation_campaign_small(tmp_path):
 def test_validation_campaign_with_transport(tmp_path):
     res = run_validation(tmp_path, [1.0], [1.0], particles=600, runs=1, transport=True,
                          workers=1, hcs_duration=4.0, diffusion_segments=2,
-                         viscosity_relaxations=4, show_progress=False)
+                         viscosity_relaxations=4, ce=True, ce_cycles=2,
+                         ce_kwargs=dict(window=2.0, window_shear=2.0, main_repeat=1),
+                         show_progress=False)
     assert (tmp_path / "transport.png").exists()
     row = res["transport"][0]
     assert row["D"] > 0 and row["eta"] > 0 and row["D_err"] > 0
     text = (tmp_path / "summary.md").read_text()
-    assert "Transport" in text
+    assert "Tracer D" in text and "All Navier-Stokes coefficients" in text
+    ce = res["ce_transport"][0]
+    assert ce["D"] > 0 and ce["eta"] > 0 and ce["lambda"] > 0 and ce["D_err"] > 0
+    assert set(ce["theory"]) == {"GMD06", "GMD06 Maxwellian ref."}
+    assert ce["theory"]["GMD06"]["D"] > 0
+    assert (tmp_path / "ce_transport.png").exists()
+    # the HCS table has a3 and the theory columns
+    h = res["hcs"][0]
+    assert "a3_1" in h and h["theory"]["GMD06"]["gamma"] == pytest.approx(1.0)
+
+
+def test_transport_json_output():
+    res = runner.invoke(app, ["transport", "--mass-ratio", "2", "--x1", "0.4", "--alpha", "1",
+                              "--particles", "600", "--runs", "2", "--cycles", "1",
+                              "--workers", "1", "--json", "--quiet"])
+    assert res.exit_code == 0, res.output
+    payload = json.loads(res.stdout)
+    for k in ("D", "Dp", "Dprime", "Dpp", "L", "lambda", "eta", "kappa", "kappa_T", "L_p"):
+        assert k in payload and k + "_err" in payload
+    assert payload["D"] > 0 and payload["eta"] > 0
+    assert payload["attrs"]["mass_ratio"] == 2.0 and payload["attrs"]["elastic"] == 1
+    assert _stderr(res).strip() == ""          # --quiet: no progress bar
+
+
+@pytest.mark.parametrize("args,name", [
+    (["--alpha", "1.5"], "alpha"),
+    (["--x1", "0"], "x1"),
+    (["--cycles", "0"], "cycles"),
+    (["--amplitude", "3"], "amplitude"),
+    (["--shape-order", "9"], "shape_order"),
+    (["--particles", "3"], "particles"),
+])
+def test_transport_bad_input_exit_code_2(args, name):
+    res = runner.invoke(app, ["transport", *args, "--quiet"])
+    assert res.exit_code == 2
+    err = _stderr(res).strip()
+    assert len(err.splitlines()) == 1 and name in err
+    assert "Traceback" not in res.output

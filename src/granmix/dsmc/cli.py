@@ -323,6 +323,9 @@ def _jsonable(obj):
 
 
 # --------------------------------------------------------------------------- validate
+HCS_QUANTITIES = ("gamma", "c1", "c2", "a3_1", "a3_2", "zeta_star")
+
+
 def validate_command(
     out: Annotated[Path, typer.Option("--out", help="output directory")] = Path("validation"),
     mass_ratios: Annotated[str, typer.Option("--mass-ratios", help="comma separated m1/m2")] = "0.5,1,2,4,10",
@@ -333,8 +336,11 @@ def validate_command(
     particles: Annotated[int, typer.Option("--particles", help="particles per run")] = 10000,
     runs: Annotated[int, typer.Option("--runs", help="independent runs per point")] = 2,
     seed: Annotated[int, typer.Option("--seed", help="master seed")] = 0,
-    transport: Annotated[bool, typer.Option("--transport/--no-transport", help="measure D and eta")] = True,
+    transport: Annotated[bool, typer.Option("--transport/--no-transport", help="measure tracer D and eta")] = True,
+    ce: Annotated[bool, typer.Option("--ce/--no-ce", help="all Navier-Stokes coefficients (measure_transport)")] = True,
+    ce_cycles: Annotated[int, typer.Option("--ce-cycles", help="cycles per run of measure_transport")] = 2,
     workers: Annotated[Optional[int], typer.Option("--workers", help="worker processes")] = None,
+    quiet: Annotated[bool, typer.Option("--quiet", help="no progress bar on stderr")] = False,
 ):
     """Small DSMC campaign drawn against the theory (granmix.evaluate) with error bars."""
     from ._params import check_int, check_positive, validate_mixture
@@ -349,13 +355,16 @@ def validate_command(
         check_int("particles", particles, 100)
         check_int("runs", runs, 1)
         check_int("seed", seed, 0)
+        check_int("ce_cycles", ce_cycles, 1)
+        if ce and runs * ce_cycles < 2:
+            raise ValueError("runs * ce_cycles must be >= 2 for the error estimate")
         if workers is not None:
             check_int("workers", workers, 1)
     except ValueError as exc:
         _fail(str(exc))
     run_validation(out, mrs, als, x1=x1, size_ratio=size_ratio, dimension=dimension,
                    particles=particles, runs=runs, seed=seed, transport=transport,
-                   workers=workers)
+                   workers=workers, ce=ce, ce_cycles=ce_cycles, show_progress=not quiet)
 
 
 def _split(txt: str, name: str) -> list[str]:
@@ -370,23 +379,39 @@ def _split(txt: str, name: str) -> list[str]:
     return vals
 
 
+def _theory_columns(**kw) -> dict:
+    """{column name: granmix.evaluate output (dict) or None} for THEORY_COLUMNS."""
+    out = {}
+    for name, extra in THEORY_COLUMNS:
+        th = _theory(**kw, **extra)
+        out[name] = th if isinstance(th, dict) and "error" not in th else None
+    return out
+
+
 def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, dimension=3,
                    particles=10000, runs=2, seed=0, transport=True, workers=None,
                    executor=None, hcs_duration=60.0, diffusion_segments=8,
-                   viscosity_relaxations=60, show_progress=True) -> dict:
-    """Run the campaign, write ``results.json``, ``summary.md`` and figures to ``out``."""
+                   viscosity_relaxations=60, ce=True, ce_cycles=2, ce_kwargs=None,
+                   show_progress=True) -> dict:
+    """Run the campaign, write ``results.json``, ``summary.md`` and figures to ``out``.
+
+    Theory columns: :data:`THEORY_COLUMNS` (granmix.evaluate with each entry's keyword
+    arguments).  With ``ce`` every Navier-Stokes coefficient is measured at the
+    campaign's x1 by :func:`granmix.dsmc.measure_transport` (``ce_cycles`` cycles per
+    run, further arguments in ``ce_kwargs``)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     from .experiments import measure_shear_viscosity, measure_tracer_diffusion, simulate_hcs
+    from .transport import TRANSPORT_NAMES, measure_transport
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     hcs_rows = []
-    n_tasks = len(mass_ratios) * len(alphas) * (3 if transport else 1)
+    n_tasks = len(mass_ratios) * len(alphas) * (1 + (2 if transport else 0) + (1 if ce else 0))
     ctx, cb = _progress_bar(n_tasks, "validation campaign", enabled=show_progress)
     done = 0
 
@@ -399,8 +424,11 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
     theory_ok = _theory(mass_ratio=1.0, size_ratio=1.0, x1=0.5, alpha11=0.9, alpha22=0.9,
                         alpha12=0.9, dimension=dimension, cumulants=True)
     theory_ok = theory_ok is not None and "error" not in theory_ok
+    cols = [n for n, _ in THEORY_COLUMNS]
     k = 0
     dist_ds = None
+    ce_rows = []
+    tr_rows = []
     with ctx:
         for mr in mass_ratios:
             for a in alphas:
@@ -412,16 +440,14 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                 if a == min(alphas) and (dist_ds is None or mr == max(mass_ratios)):
                     dist_ds = ds
                 row = {"mass_ratio": mr, "alpha": a, "x1": x1, "size_ratio": size_ratio}
-                for q in ("gamma", "c1", "c2", "zeta_star"):
+                for q in HCS_QUANTITIES:
                     row[q] = float(ds[q])
                     row[q + "_err"] = float(ds[q + "_err"])
-                for cum in (True, False):
-                    th = _theory(mass_ratio=mr, size_ratio=size_ratio, x1=x1, alpha11=a,
-                                 alpha22=a, alpha12=a, dimension=dimension, cumulants=cum)
-                    row["theory_cumulants" if cum else "theory_maxwellian"] = _jsonable(th)
+                row["theory"] = _jsonable(_theory_columns(
+                    mass_ratio=mr, size_ratio=size_ratio, x1=x1, alpha11=a, alpha22=a,
+                    alpha12=a, dimension=dimension))
                 hcs_rows.append(row)
                 tick()
-        tr_rows = []
         if transport:
             for mr in mass_ratios:
                 for a in alphas:
@@ -446,26 +472,44 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                            "D_gk": float(dd.D_gk), "D_gk_err": float(dd.D_gk_err),
                            "D_vacf_tail_ratio": float(dd.attrs["vacf_tail_ratio"]),
                            "D_segment_length": float(dd.attrs["segment_length"]),
+                           "D_convergence": dd.attrs["convergence"],
                            "eta_tail_fraction": float(dv.attrs["tail_fraction"]),
                            "gamma_tracer": float(dd.gamma),
                            "gamma_tracer_err": float(dd.gamma_err),
                            "eta": float(dv.eta), "eta_err": float(dv.eta_err),
                            "zeta_star": float(dv.zeta_star),
                            "zeta_star_err": float(dv.zeta_star_err)}
-                    for cum in (True, False):
-                        # tracer limit of the mutual diffusion coefficient (n = 1)
-                        thD = _theory(mass_ratio=mr, size_ratio=size_ratio, x1=TRACER_X1,
-                                      alpha11=a, alpha22=a, alpha12=a, dimension=dimension,
-                                      cumulants=cum)
-                        thE = _theory(mass_ratio=mr, size_ratio=size_ratio, x1=x1, alpha11=a,
-                                      alpha22=a, alpha12=a, dimension=dimension,
-                                      cumulants=cum)
-                        key = "cumulants" if cum else "maxwellian"
-                        row[f"theory_D_{key}"] = (thD or {}).get("D")
-                        row[f"theory_eta_{key}"] = (thE or {}).get("eta")
+                    # tracer limit of the mutual diffusion coefficient (n = 1)
+                    thD = _theory_columns(mass_ratio=mr, size_ratio=size_ratio, x1=TRACER_X1,
+                                          alpha11=a, alpha22=a, alpha12=a, dimension=dimension)
+                    thE = _theory_columns(mass_ratio=mr, size_ratio=size_ratio, x1=x1,
+                                          alpha11=a, alpha22=a, alpha12=a, dimension=dimension)
+                    row["theory_D"] = {c: (thD[c] or {}).get("D") for c in cols}
+                    row["theory_eta"] = {c: (thE[c] or {}).get("eta") for c in cols}
                     tr_rows.append(_jsonable(row))
+        if ce:
+            for mr in mass_ratios:
+                for a in alphas:
+                    dc = measure_transport(mass_ratio=mr, size_ratio=size_ratio, x1=x1,
+                                           alpha=a, dimension=dimension, particles=particles,
+                                           runs=runs, cycles=ce_cycles, seed=seed + 3000 + k,
+                                           executor=executor, max_workers=workers,
+                                           **(ce_kwargs or {}))
+                    k += 1
+                    tick()
+                    row = {"mass_ratio": mr, "alpha": a, "x1": x1}
+                    for q in TRANSPORT_NAMES:
+                        row[q] = float(dc[q])
+                        row[q + "_err"] = float(dc[q + "_err"])
+                    row["cpu_time_s"] = float(dc.attrs["cpu_time_s"])
+                    th = _theory_columns(mass_ratio=mr, size_ratio=size_ratio, x1=x1,
+                                         alpha11=a, alpha22=a, alpha12=a, dimension=dimension)
+                    row["theory"] = {c: ({q: (th[c] or {}).get(q) for q in TRANSPORT_NAMES}
+                                         if th[c] else None) for c in cols}
+                    ce_rows.append(_jsonable(row))
     wall = time.perf_counter() - t0
-    results = {"hcs": hcs_rows, "transport": tr_rows, "theory_available": theory_ok,
+    results = {"hcs": hcs_rows, "transport": tr_rows, "ce_transport": ce_rows,
+               "theory_available": theory_ok, "theory_columns": cols,
                "dimension": dimension, "particles": particles, "runs": runs, "seed": seed,
                "wall_time_s": wall}
     (out / "results.json").write_text(json.dumps(_jsonable(results), indent=2))
@@ -474,15 +518,17 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
         _plot_distribution(plt, out, dist_ds)
     if tr_rows:
         _plot_transport(plt, out, tr_rows, dimension)
+    if ce_rows:
+        _plot_ce(plt, out, ce_rows)
     _write_summary(out, results)
     typer.echo(f"validation written to {out} ({wall:.0f} s; theory "
                f"{'available' if theory_ok else 'NOT available (granmix.evaluate missing)'})")
     return results
 
 
-def _th(row, key, q):
-    th = row.get(key)
-    if isinstance(th, dict) and q in th and th[q] is not None:
+def _th(row, col, q, key="theory"):
+    th = (row.get(key) or {}).get(col)
+    if isinstance(th, dict) and th.get(q) is not None:
         try:
             return float(th[q])
         except (TypeError, ValueError):
@@ -490,26 +536,30 @@ def _th(row, key, q):
     return None
 
 
+_STYLES = ("-", ":", "--", "-.")
+
+
 def _plot_hcs(plt, out, rows, mass_ratios):
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    qs = ("gamma", "c1", "c2", "a3_1", "a3_2", "zeta_star")
+    fig, axes = plt.subplots(2, 3, figsize=(14, 8))
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    cols = [n for n, _ in THEORY_COLUMNS]
     for ci, mr in enumerate(mass_ratios):
         rr = sorted([r for r in rows if r["mass_ratio"] == mr], key=lambda r: r["alpha"])
         al = [r["alpha"] for r in rr]
         col = colors[ci % len(colors)]
-        for ax, q in zip(axes, ("gamma", "c1", "c2")):
+        for ax, q in zip(axes.ravel(), qs):
             ax.errorbar(al, [r[q] for r in rr], yerr=[r[q + "_err"] for r in rr], fmt="o",
                         color=col, capsize=3, label=f"DSMC m1/m2={mr:g}")
-            for key, ls in (("theory_cumulants", "-"), ("theory_maxwellian", ":")):
-                ys = [_th(r, key, q) for r in rr]
+            for c, ls in zip(cols, _STYLES):
+                ys = [_th(r, c, q) for r in rr]
                 if all(y is not None for y in ys):
-                    ax.plot(al, ys, ls, color=col,
-                            label=(f"theory ({'with' if key.endswith('cumulants') else 'without'}"
-                                   f" c_i)" if ci == 0 else None))
-    for ax, q in zip(axes, ("gamma = T1/T2", "c1", "c2")):
+                    ax.plot(al, ys, ls, color=col, label=(c if ci == 0 else None))
+    for ax, q in zip(axes.ravel(), ("gamma = T1/T2", "c1 = 2 a2,1", "c2 = 2 a2,2", "a3_1",
+                                    "a3_2", "zeta*")):
         ax.set_xlabel("alpha")
         ax.set_ylabel(q)
-    axes[0].legend(fontsize=7)
+    axes[0, 0].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out / "hcs_gamma_cumulants.png", dpi=120)
     plt.close(fig)
@@ -541,6 +591,7 @@ def _plot_transport(plt, out, rows, d):
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    cols = [n for n, _ in THEORY_COLUMNS]
     mrs = sorted({r["mass_ratio"] for r in rows})
     for ci, mr in enumerate(mrs):
         col = colors[ci % len(colors)]
@@ -549,12 +600,10 @@ def _plot_transport(plt, out, rows, d):
         for ax, q in ((axes[0], "D"), (axes[1], "eta")):
             ax.errorbar(al, [r[q] for r in rr], yerr=[r[q + "_err"] for r in rr], fmt="o",
                         color=col, capsize=3, label=f"DSMC m1/m2={mr:g}")
-            for key, ls in (("cumulants", "-"), ("maxwellian", ":")):
-                ys = [r.get(f"theory_{q}_{key}") for r in rr]
+            for c, ls in zip(cols, _STYLES):
+                ys = [(r.get(f"theory_{q}") or {}).get(c) for r in rr]
                 if all(y is not None for y in ys):
-                    ax.plot(al, ys, ls, color=col,
-                            label=(f"theory ({'with' if key == 'cumulants' else 'without'} c_i)"
-                                   if ci == 0 else None))
+                    ax.plot(al, ys, ls, color=col, label=(c if ci == 0 else None))
     if d == 3:
         axes[0].plot([1.0], [self_diffusion_elastic_hard_spheres()], "k*", ms=10,
                      label="elastic exact, m1=m2")
@@ -572,6 +621,31 @@ def _plot_transport(plt, out, rows, d):
     plt.close(fig)
 
 
+def _plot_ce(plt, out, rows):
+    names = ("D", "Dp", "Dprime", "Dpp", "L", "lambda", "eta", "kappa", "L_p")
+    fig, axes = plt.subplots(3, 3, figsize=(13, 11))
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    cols = [n for n, _ in THEORY_COLUMNS]
+    mrs = sorted({r["mass_ratio"] for r in rows})
+    for ax, q in zip(axes.ravel(), names):
+        for ci, mr in enumerate(mrs):
+            rr = sorted([r for r in rows if r["mass_ratio"] == mr], key=lambda r: r["alpha"])
+            al = [r["alpha"] for r in rr]
+            col = colors[ci % len(colors)]
+            ax.errorbar(al, [r[q] for r in rr], yerr=[r[q + "_err"] for r in rr], fmt="o",
+                        color=col, capsize=3, label=f"DSMC m1/m2={mr:g}")
+            for c, ls in zip(cols, _STYLES):
+                ys = [_th(r, c, q) for r in rr]
+                if all(y is not None for y in ys):
+                    ax.plot(al, ys, ls, color=col, label=(c if ci == 0 else None))
+        ax.set_title(q, fontsize=9)
+        ax.set_xlabel("alpha")
+    axes[0, 0].legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(out / "ce_transport.png", dpi=110)
+    plt.close(fig)
+
+
 def _fmt(v, e=None):
     if v is None:
         return "n/a"
@@ -581,35 +655,47 @@ def _fmt(v, e=None):
 
 
 def _write_summary(out, res):
+    cols = res.get("theory_columns") or [n for n, _ in THEORY_COLUMNS]
     lines = ["# DSMC validation summary", "",
              f"d = {res['dimension']}, N = {res['particles']} per run, {res['runs']} runs per "
              f"point, seed {res['seed']}, wall {res['wall_time_s']:.0f} s; theory "
-             f"{'available' if res['theory_available'] else 'not available'}.", "",
-             "## Homogeneous cooling state", "",
-             "| m1/m2 | alpha | gamma DSMC | gamma th. (c) | gamma th. (M) | c1 DSMC | c1 th. | "
-             "c2 DSMC | c2 th. | zeta* DSMC | zeta* th. (c) | zeta* th. (M) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             f"{'available' if res['theory_available'] else 'not available'}; theory "
+             f"columns: {', '.join(cols)}.", "",
+             "## Homogeneous cooling state", ""]
+    head = "| m1/m2 | alpha | "
+    for q in HCS_QUANTITIES:
+        head += f"{q} DSMC | " + " | ".join(f"{q} {c}" for c in cols) + " | "
+    lines += [head.rstrip(), "|" + "---|" * (2 + len(HCS_QUANTITIES) * (1 + len(cols)))]
     for r in res["hcs"]:
-        lines.append(
-            f"| {r['mass_ratio']:g} | {r['alpha']:g} | {_fmt(r['gamma'], r['gamma_err'])} | "
-            f"{_fmt(_th(r, 'theory_cumulants', 'gamma'))} | {_fmt(_th(r, 'theory_maxwellian', 'gamma'))} | "
-            f"{_fmt(r['c1'], r['c1_err'])} | {_fmt(_th(r, 'theory_cumulants', 'c1'))} | "
-            f"{_fmt(r['c2'], r['c2_err'])} | {_fmt(_th(r, 'theory_cumulants', 'c2'))} | "
-            f"{_fmt(r['zeta_star'], r['zeta_star_err'])} | "
-            f"{_fmt(_th(r, 'theory_cumulants', 'zeta_star'))} | "
-            f"{_fmt(_th(r, 'theory_maxwellian', 'zeta_star'))} |")
+        line = f"| {r['mass_ratio']:g} | {r['alpha']:g} | "
+        for q in HCS_QUANTITIES:
+            line += f"{_fmt(r[q], r[q + '_err'])} | " + " | ".join(
+                _fmt(_th(r, c, q)) for c in cols) + " | "
+        lines.append(line.rstrip())
     if res["transport"]:
-        lines += ["", "## Transport (tracer D at x1 -> 0; eta at the campaign x1; "
-                  "units m2 = sigma2 = n = T = 1)", "",
-                  "| m1/m2 | alpha | D DSMC (MSD) | D DSMC (GK) | D th. (c) | D th. (M) | eta DSMC | "
-                  "eta th. (c) | eta th. (M) |", "|---|---|---|---|---|---|---|---|---|"]
+        lines += ["", "## Tracer D (x1 -> 0) and eta (campaign x1); units m2 = sigma2 = n = T = 1",
+                  "", "| m1/m2 | alpha | D DSMC (MSD) | D DSMC (GK) | " +
+                  " | ".join(f"D {c}" for c in cols) + " | eta DSMC | " +
+                  " | ".join(f"eta {c}" for c in cols) + " |",
+                  "|" + "---|" * (4 + 2 * len(cols) + 1)]
         for r in res["transport"]:
             lines.append(
                 f"| {r['mass_ratio']:g} | {r['alpha']:g} | {_fmt(r['D'], r['D_err'])} | "
                 f"{_fmt(r['D_gk'], r['D_gk_err'])} | "
-                f"{_fmt(r.get('theory_D_cumulants'))} | {_fmt(r.get('theory_D_maxwellian'))} | "
-                f"{_fmt(r['eta'], r['eta_err'])} | {_fmt(r.get('theory_eta_cumulants'))} | "
-                f"{_fmt(r.get('theory_eta_maxwellian'))} |")
+                + " | ".join(_fmt((r.get("theory_D") or {}).get(c)) for c in cols)
+                + f" | {_fmt(r['eta'], r['eta_err'])} | "
+                + " | ".join(_fmt((r.get("theory_eta") or {}).get(c)) for c in cols) + " |")
+    if res.get("ce_transport"):
+        from .transport import TRANSPORT_NAMES
+
+        lines += ["", "## All Navier-Stokes coefficients (measure_transport, campaign x1)", "",
+                  "| m1/m2 | alpha | coefficient | DSMC | " + " | ".join(cols) + " |",
+                  "|" + "---|" * (4 + len(cols))]
+        for r in res["ce_transport"]:
+            for q in TRANSPORT_NAMES:
+                lines.append(f"| {r['mass_ratio']:g} | {r['alpha']:g} | {q} | "
+                             f"{r[q]:.4g} ± {r[q + '_err']:.2g} | "
+                             + " | ".join(_fmt(_th(r, c, q)) for c in cols) + " |")
     (out / "summary.md").write_text("\n".join(lines) + "\n")
 
 

@@ -26,7 +26,8 @@ from . import kernel as K
 from ._params import MixtureParams, check_int, check_positive, validate_mixture
 from .engine import DRIFT_TOL, HomogeneousDSMC, _as_seedseq
 from .reference import maxwellian_phi, sonine_phi, zeta_star_maxwellian_bath
-from .stats import correlated_mean_stderr, jackknife, mean_stderr
+from .stats import (correlated_mean_stderr, integrated_autocorrelation_time, jackknife,
+                    mean_stderr)
 
 __all__ = ["simulate_hcs", "measure_tracer_diffusion", "measure_shear_viscosity",
            "run_ensemble", "NU0_DEFINITION"]
@@ -277,11 +278,15 @@ def simulate_hcs(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: float = 0
 
 # ------------------------------------------------------------------ tracer diffusion
 def _diffusion_task(pd: dict, particles: int, tracers: int, ss, transient: float,
-                    segments: int, nrec: int, record_every: int, ds: float) -> dict:
+                    segments: int, nrec: int, record_every: int, ds: float,
+                    start_gamma: float = 1.0) -> dict:
     t0 = time.perf_counter()
     p = _params_from_dict(pd)
     sim = HomogeneousDSMC(p, particles, ss, tracer=True, tracers=tracers, track=True)
-    sim.advance(_nsteps(transient, ds), ds)
+    if start_gamma != 1.0:
+        sim.v[:sim.n1] *= math.sqrt(start_gamma)      # tracer temperature T1 = gamma T2
+    ser_tr = sim.advance(_nsteps(transient, ds), ds)
+    gamma_transient = ser_tr[:, K.COL["T1"]] / ser_tr[:, K.COL["T2"]]
     n1 = sim.n1
     msd = np.empty((segments, nrec + 1))
     vacf = np.empty((segments, nrec + 1))
@@ -289,6 +294,7 @@ def _diffusion_task(pd: dict, particles: int, tracers: int, ss, transient: float
     zeta = np.empty(segments)
     gamma = np.empty(segments)
     dsum = np.empty(segments)
+    gamma_steps = []
     for g in range(segments):
         sim.flush_positions()
         sim.pos[:] = 0.0
@@ -308,13 +314,56 @@ def _diffusion_task(pd: dict, particles: int, tracers: int, ss, transient: float
             srel[g, k] = sim.s - s_start
             dl += ser[:, K.COL["dlnT"]].sum()
             dss += ser[:, K.COL["ds"]].sum()
-            gam += np.sum(ser[:, K.COL["T1"]] / ser[:, K.COL["T2"]])
+            gr = ser[:, K.COL["T1"]] / ser[:, K.COL["T2"]]
+            gam += np.sum(gr)
+            gamma_steps.append(gr)
         zeta[g] = dl / dss
         gamma[g] = gam / (nrec * record_every)
         dsum[g] = dss
     return dict(msd=msd, vacf=vacf, srel=srel, zeta=zeta, gamma=gamma,
+                gamma_steps=np.concatenate(gamma_steps) if gamma_steps else np.empty(0),
+                gamma_transient=gamma_transient,
                 max_drift=sim.max_drift, candidates=sim.candidates,
                 collisions=sim.collisions, wall=time.perf_counter() - t0, n1=n1)
+
+
+def _tracer_pilot_task(pd: dict, particles: int, tracers: int, ss, ds: float,
+                       start_gamma: float, S0: float, transient: float) -> dict:
+    """Pilot run for the tracer problem: the integrated autocorrelation time of the
+    tracer temperature ratio and the integral time of the scaled VACF, with the pilot
+    segment doubled (up to 4 times) until the VACF has decayed below 2 % of C(0)."""
+    S = S0
+    for _ in range(5):
+        nrec = _nsteps(S, ds)
+        out = _diffusion_task(pd, particles, tracers, ss, transient, 2, nrec, 1, ds,
+                              start_gamma)
+        c = out["vacf"].mean(axis=0)
+        sg = out["srel"].mean(axis=0)
+        if c[-1] < 0.02 * c[0]:
+            break
+        S *= 2.0
+    stop = np.nonzero(c <= 0)[0]
+    n = int(stop[0]) if stop.size else c.size
+    tau_v = float(np.trapezoid(c[:n], sg[:n]) / c[0])
+    tau_g = integrated_autocorrelation_time(out["gamma_steps"]) * ds
+    return dict(tau_vacf=tau_v, tau_gamma=float(tau_g), pilot_segment=float(S),
+                vacf_end=float(c[-1] / c[0]), gamma=float(np.mean(out["gamma_steps"])),
+                collisions=out["collisions"], candidates=out["candidates"], wall=out["wall"])
+
+
+def _theory_tracer_gamma(p: MixtureParams) -> float:
+    """T1/T2 of a tracer from granmix.evaluate (first Sonine, x1 -> 0), or 1 when the
+    theory module is not available (lazy import: granmix.dsmc does not depend on it)."""
+    try:
+        import granmix
+
+        r = granmix.evaluate(mass_ratio=p.mass_ratio, size_ratio=p.size_ratio, x1=1e-6,
+                             alpha11=p.alpha22, alpha22=p.alpha22, alpha12=p.alpha12,
+                             dimension=p.dimension)
+        g = float(r["gamma"])
+        return g if math.isfinite(g) and g > 0 else 1.0
+    except Exception:  # pragma: no cover - theory absent or failing
+        return 1.0
 
 
 def _default_segment_length(p: MixtureParams) -> float:
@@ -330,10 +379,12 @@ def measure_tracer_diffusion(mass_ratio: float = 1.0, size_ratio: float = 1.0,
                              alpha: float | None = None, alpha22: float | None = None,
                              alpha12: float | None = None, dimension: int = 3,
                              particles: int = 20000, tracers: int | None = None,
-                             runs: int = 4, seed: int = 0, transient: float = 10.0,
+                             runs: int = 4, seed: int = 0, transient: float | None = None,
                              segments: int = 10, segment_length: float | None = None,
                              ds: float = 0.05, record_every: int = 1,
                              fit_start: float | None = None,
+                             start_gamma: float | str | None = "theory",
+                             pilot: bool = True,
                              executor: Executor | None = None,
                              max_workers: int | None = None,
                              progress: Callable[[int, int], None] | None = None
@@ -348,10 +399,20 @@ def measure_tracer_diffusion(mass_ratio: float = 1.0, size_ratio: float = 1.0,
     D(t)/nu0(t) is time independent.  Two estimators (see docs/dsmc.md):
 
     * ``D`` (Einstein): slope of the mean-square displacement over
-      [fit_start, segment_length] (default fit_start: 8 integral times of the VACF,
-      at most half the segment);
+      [fit_start, segment_length];
     * ``D_gk`` (Green–Kubo in scaled variables): D/nu0 = (l^2/d) int_0^S ds
       <u(0).u(s)>, u = V/v0 the scaled velocity, l = 1/(sqrt(pi) n sigma12^(d-1)).
+
+    Run lengths come from *measured* correlation times (``pilot=True``): a pilot run
+    measures the integral time tau_v of the scaled VACF (its segment doubled until the
+    VACF has decayed below 2 %) and the integrated autocorrelation time tau_g of the
+    tracer temperature ratio; defaults are ``segment_length`` = 20 tau_v,
+    ``fit_start`` = 8 tau_v, ``transient`` = max(10, 10 tau_g).  The tracers start at
+    the temperature ratio ``start_gamma`` ("theory": granmix.evaluate's x1 -> 0
+    gamma; a number; None or 1: the bath temperature).  Convergence checks in the
+    result: ``D_late`` (MSD slope over the second half of the segments only),
+    ``D_gk_half`` (Green–Kubo integral to half the segment), the VACF left at the
+    segment end, and the drift of gamma between the two halves of the measurement.
 
     Reported dimensionally at n = T = 1 (D = (D/nu0) nu0(T=1)); errors are
     delete-one jackknife errors over all ``runs * segments`` segments.
@@ -363,17 +424,41 @@ def measure_tracer_diffusion(mass_ratio: float = 1.0, size_ratio: float = 1.0,
     segments = check_int("segments", segments, 1)
     check_positive("ds", ds)
     record_every = check_int("record_every", record_every, 1)
-    if transient:
+    if transient is not None and transient != 0:
         check_positive("transient", transient)
-    S = _default_segment_length(p) if segment_length is None else check_positive(
-        "segment_length", segment_length)
+    if segment_length is not None:
+        check_positive("segment_length", segment_length)
+    if isinstance(start_gamma, str):
+        if start_gamma != "theory":
+            raise ValueError(f"start_gamma must be 'theory', None or a positive number, got "
+                             f"{start_gamma!r}")
+        g0 = _theory_tracer_gamma(p)
+    elif start_gamma is None:
+        g0 = 1.0
+    else:
+        g0 = check_positive("start_gamma", start_gamma)
+    ss = _as_seedseq(seed)
+    seeds = ss.spawn(runs + 1)
+    t0 = time.perf_counter()
+    S_old = _default_segment_length(p)
+    pil = None
+    if pilot and (segment_length is None or fit_start is None or transient is None):
+        pil = run_ensemble(_tracer_pilot_task,
+                           [(p.as_attrs(), min(particles, 10000), min(tracers, 10000),
+                             seeds[-1], float(ds), g0, S_old, 20.0)], executor, max_workers)[0]
+    if segment_length is None:
+        S = max(20.0 * pil["tau_vacf"], 2.0) if pil else S_old
+    else:
+        S = float(segment_length)
+    if transient is None:
+        tr = max(10.0, 10.0 * pil["tau_gamma"]) if pil else 10.0
+    else:
+        tr = float(transient or 0.0)
     rec_ds = ds * record_every
     nrec = _nsteps(S, rec_ds)
-    seeds = _as_seedseq(seed).spawn(runs)
-    t0 = time.perf_counter()
     res = run_ensemble(_diffusion_task,
-                       [(p.as_attrs(), particles, tracers, s, float(transient or 0.0),
-                         segments, nrec, record_every, float(ds)) for s in seeds],
+                       [(p.as_attrs(), particles, tracers, s, tr, segments, nrec,
+                         record_every, float(ds), g0) for s in seeds[:runs]],
                        executor, max_workers, progress)
     wall = time.perf_counter() - t0
     d = p.dimension
@@ -387,7 +472,8 @@ def measure_tracer_diffusion(mass_ratio: float = 1.0, size_ratio: float = 1.0,
     cbar = vacf.mean(axis=0)
     tau_int = float(np.trapezoid(cbar, sgrid) / cbar[0]) if cbar[0] > 0 else float("nan")
     if fit_start is None:
-        fs = min(8.0 * abs(tau_int), 0.5 * sgrid[-1])
+        tau_fit = pil["tau_vacf"] if pil else abs(tau_int)
+        fs = min(8.0 * tau_fit, 0.5 * sgrid[-1])
     else:
         fs = check_positive("fit_start", fit_start)
         if fs >= sgrid[-1]:
@@ -395,18 +481,34 @@ def measure_tracer_diffusion(mass_ratio: float = 1.0, size_ratio: float = 1.0,
                              f"got {fit_start!r}")
     win = sgrid >= fs
     sw = sgrid[win]
+    late = sgrid >= 0.5 * sgrid[-1]
+    half = sgrid <= 0.5 * sgrid[-1]
 
     def est_msd(curve):
         slope = np.polyfit(sw, curve[win], 1)[0]
         return slope / (2 * d) * nu0_T1
 
+    def est_msd_late(curve):
+        return np.polyfit(sgrid[late], curve[late], 1)[0] / (2 * d) * nu0_T1
+
     def est_gk(curve):
         return np.trapezoid(curve, sgrid) / (d * nu_pref**2) * nu0_T1
 
+    def est_gk_half(curve):
+        return np.trapezoid(curve[half], sgrid[half]) / (d * nu_pref**2) * nu0_T1
+
     D, D_err = jackknife(msd, est_msd)
+    D_late, D_late_err = jackknife(msd, est_msd_late)
     Dgk, Dgk_err = jackknife(vacf, est_gk)
+    Dgk_half, Dgk_half_err = jackknife(vacf, est_gk_half)
     zeta, zeta_err = mean_stderr(np.concatenate([r["zeta"] for r in res]))
-    gam, gam_err = mean_stderr(np.concatenate([r["gamma"] for r in res]))
+    gsteps = [r["gamma_steps"] for r in res]
+    gstat = correlated_mean_stderr(gsteps)
+    gam, gam_err = gstat["mean"], gstat["err"]
+    halves = [correlated_mean_stderr([g[:g.size // 2] for g in gsteps]),
+              correlated_mean_stderr([g[g.size // 2:] for g in gsteps])]
+    gamma_drift = (halves[1]["mean"] - halves[0]["mean"]) / math.hypot(halves[0]["err"],
+                                                                      halves[1]["err"])
     msd_err = msd.std(axis=0, ddof=1) / np.sqrt(msd.shape[0]) if msd.shape[0] > 1 else \
         np.full(sgrid.shape, np.nan)
     vacf_err = vacf.std(axis=0, ddof=1) / np.sqrt(vacf.shape[0]) if vacf.shape[0] > 1 else \
@@ -415,17 +517,32 @@ def measure_tracer_diffusion(mass_ratio: float = 1.0, size_ratio: float = 1.0,
         "D": ((), D), "D_err": ((), D_err),
         "D_gk": ((), Dgk), "D_gk_err": ((), Dgk_err),
         "D_over_nu0": ((), D / nu0_T1), "D_over_nu0_err": ((), D_err / nu0_T1),
+        "D_late": ((), D_late), "D_late_err": ((), D_late_err),
+        "D_gk_half": ((), Dgk_half), "D_gk_half_err": ((), Dgk_half_err),
         "zeta_star": ((), zeta), "zeta_star_err": ((), zeta_err),
         "gamma": ((), gam), "gamma_err": ((), gam_err),
+        "gamma_tau": ((), gstat["tau"] * ds,
+                      {"long_name": "integrated autocorrelation time of T1/T2",
+                       "units": "scaled time s"}),
         "msd": (("s",), msd.mean(axis=0)), "msd_err": (("s",), msd_err),
         "vacf": (("s",), cbar), "vacf_err": (("s",), vacf_err),
     }
     attrs = _common_attrs(
         p, experiment="tracer_diffusion", particles=int(particles), tracers=int(tracers),
         runs=int(runs), seed=int(seed) if not isinstance(seed, np.random.SeedSequence) else -1,
-        transient=float(transient or 0.0), segments=int(segments),
+        transient=float(tr), segments=int(segments),
         segment_length=float(sgrid[-1]), ds=float(ds), record_every=int(record_every),
-        fit_start=float(fs), vacf_integral_time=tau_int,
+        fit_start=float(fs), vacf_integral_time=tau_int, start_gamma=float(g0),
+        pilot=int(pil is not None),
+        pilot_tau_vacf=float(pil["tau_vacf"]) if pil else float("nan"),
+        pilot_tau_gamma=float(pil["tau_gamma"]) if pil else float("nan"),
+        pilot_segment=float(pil["pilot_segment"]) if pil else float("nan"),
+        segment_over_tau_vacf=float(sgrid[-1] / tau_int) if tau_int > 0 else float("nan"),
+        gamma_drift_sigma=float(gamma_drift),
+        convergence=("D vs D_late and D_gk vs D_gk_half agree within 3 sigma"
+                     if abs(D - D_late) < 3 * math.hypot(D_err, D_late_err) + 1e-300
+                     and abs(Dgk - Dgk_half) < 3 * math.hypot(Dgk_err, Dgk_half_err) + 1e-300
+                     else "NOT CONVERGED: D_late or D_gk_half differ by > 3 sigma"),
         vacf_tail_ratio=float(cbar[-1] / cbar[0]),
         max_momentum_drift=float(max(r["max_drift"] for r in res)),
         candidates=int(sum(r["candidates"] for r in res)),
