@@ -803,7 +803,10 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
     tau = {k: _integral_time(np.mean([r["acf"][k] for r in mid], axis=0), ds)
            for k in ("j", "q", "pxy")}
     z = hcs.zeta
-    tau_vec = max(tau["j"], tau["q"])
+    # the slowest measured relaxation sets both windows: the fluctuations of the total
+    # stress are dominated by the more numerous species and miss the slow relaxation of
+    # the other one, which the species-1 momentum j1 sees
+    tau_vec = max(tau["j"], tau["q"], tau["pxy"])
     rate_vec = 1.0 / tau_vec - 0.5 * z
     if window is None:
         if rate_vec <= 0.1 / tau_vec:
@@ -815,7 +818,7 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
     else:
         window = check_positive("window", window)
     if window_shear is None:
-        window_shear = window_factor / (1.0 / tau["pxy"] + 0.5 * z)
+        window_shear = window_factor / (1.0 / tau_vec + 0.5 * z)
     else:
         window_shear = check_positive("window_shear", window_shear)
     nst_vec = _nsteps(window, ds)
@@ -973,6 +976,10 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
         seed=int(seed) if not isinstance(seed, np.random.SeedSequence) else -1,
         amplitude=float(amplitude), extrapolate=int(bool(extrapolate)),
         window=float(sig_vec[-1]), window_shear=float(sig_U[-1]), cutoff=float(cutoff),
+        window_short=",".join(
+            (f"{k[0]}{'j' if k[1] == 0 else 'q'}" if isinstance(k, tuple) else k)
+            for k, c in plans.items()
+            if c.ncut >= (sig_vec if isinstance(k, tuple) else sig_U).size - 1),
         cutoffs=";".join(f"{k[0] if isinstance(k, tuple) else k}"
                          f"{'' if not isinstance(k, tuple) else ('j' if k[1] == 0 else 'q')}:"
                          f"{(sig_vec if isinstance(k, tuple) else sig_U)[c.ncut]:.3g}"
