@@ -432,7 +432,9 @@ def laplace_integral(curve, sigma, w: float, cut: Cutoff) -> tuple[float, float]
     seg = y[cut.lo:]
     rate = cut.rate
     if np.all(seg > 0) or np.all(seg < 0):       # refit on this sample (jackknife)
-        rate = float(-np.polyfit(sl, np.log(np.abs(seg)), 1)[0])
+        r = float(-np.polyfit(sl, np.log(np.abs(seg)), 1)[0])
+        if r > w:
+            rate = r
     if rate <= w:
         return float("nan"), float("nan")
     basis = np.exp(-rate * (sl - s[-1]))
