@@ -421,7 +421,8 @@ def plan_cutoff(curve, sigma, f_cut: float = 0.01, se=None, nsig: float = 5.0) -
 
 def laplace_integral(curve, sigma, w: float, cut: Cutoff) -> tuple[float, float]:
     """int_0^inf ds curve(s) exp(w s): Simpson up to the cutoff plus the exponential
-    tail (needs rate > w; NaN otherwise).  Returns (value, tail part)."""
+    tail a exp(-rate (s - s_cut)) with the plan's rate and the amplitude a fitted on
+    [lo, cut] (needs rate > w; NaN otherwise).  Returns (value, tail part)."""
     y = np.asarray(curve, dtype=float)[:cut.ncut + 1]
     s = sigma[:cut.ncut + 1]
     ds = (s[-1] - s[0]) / (s.size - 1)
@@ -430,12 +431,8 @@ def laplace_integral(curve, sigma, w: float, cut: Cutoff) -> tuple[float, float]
         return float(core), 0.0
     sl = sigma[cut.lo:cut.ncut + 1]
     seg = y[cut.lo:]
-    rate = cut.rate
-    if np.all(seg > 0) or np.all(seg < 0):       # refit on this sample (jackknife)
-        r = float(-np.polyfit(sl, np.log(np.abs(seg)), 1)[0])
-        if r > w:
-            rate = r
-    if rate <= w:
+    rate = cut.rate          # fixed by the plan (from the mean curve): the estimator stays
+    if rate <= w:            # a smooth (linear) function of the data for the jackknife
         return float("nan"), float("nan")
     basis = np.exp(-rate * (sl - s[-1]))
     a = float(np.dot(basis, seg) / np.dot(basis, basis))
@@ -720,7 +717,8 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
         times its maximum or below 5 standard errors, plus an exponential tail fitted
         on the resolved second half of that range (the long-time relaxation of a
         homogeneous perturbation is governed by the slowest kinetic eigenvalue);
-        ``<name>_cutoff_check``: the same cut at twice the levels.
+        ``<name>_cutoff_check``: the same with half the levels; half the change is
+        included in ``<name>_err`` (``<name>_err_tail``).
     groups, main_repeat
         Experiment groups of a cycle (default :func:`default_groups` with the main
         vector group repeated ``main_repeat`` times per cycle).
@@ -893,7 +891,9 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
     se_curves["U"] = np.std([b[1] for b in blk], axis=0, ddof=1) / math.sqrt(G)
     cv_m, cu_m = curves_of(mean)
     plans = plan_all(cv_m, sig_vec, cu_m, sig_U, hcs, cutoff, se_curves)
-    plans2 = plan_all(cv_m, sig_vec, cu_m, sig_U, hcs, 2.0 * cutoff, se_curves, 10.0)
+    # the same with the curves followed further (half the levels): the change measures
+    # the dependence on the cut-off and on the exponential tail model
+    plans2 = plan_all(cv_m, sig_vec, cu_m, sig_U, hcs, 0.5 * cutoff, se_curves, 2.5)
     est = estimate(mean, plans=plans)
     tot = resp.sum(axis=0)
     loo = [estimate((tot - resp[k]) / (G - 1), plans=plans) for k in range(G)]
@@ -912,8 +912,11 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
         for k in TRANSPORT_NAMES:
             arr = np.array(vals[k])
             var_aux[k] = (nb - 1) / nb * np.sum((arr - arr.mean()) ** 2)
-    err = {k: math.sqrt(err_main[k] ** 2 + var_aux[k]) for k in TRANSPORT_NAMES}
     conv = estimate(mean, plans=plans2)
+    # total error: statistical (main, HCS inputs) and half the cut-off/tail-model change
+    err_tail = {k: 0.5 * abs(est[k] - conv[k]) for k in TRANSPORT_NAMES}
+    err = {k: math.sqrt(err_main[k] ** 2 + var_aux[k] + err_tail[k] ** 2)
+           for k in TRANSPORT_NAMES}
     shape_chk = estimate(mean, hcs_lower, plans=plans) if hcs_lower is not None else None
     nonlin = estimate(mean, amp_mode="full", plans=plans) if extrapolate else None
     half = estimate(mean, amp_mode="half", plans=plans) if extrapolate else None
@@ -945,8 +948,10 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
                                 {"units": UNITS[k], "long_name": f"part of {k}_err from the "
                                  "statistical errors of the HCS inputs (auxiliary runs)"})
         data[k + "_cutoff_check"] = ((), conv[k], {"long_name": f"{k} with every response "
-                                                    "cut at twice the level (relative and "
-                                                    "statistical)"})
+                                                    "followed to half the cut-off levels"})
+        data[k + "_err_tail"] = ((), err_tail[k], {"units": UNITS[k], "long_name": "half the "
+                                                  "change of " + k + " with the cut-off "
+                                                  "levels halved (part of the error)"})
         if shape_chk is not None:
             data[k + "_shape_check"] = ((), shape_chk[k], {"long_name": f"{k} with one HCS-"
                                                            "shape basis function less"})
@@ -978,6 +983,10 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
         seed=int(seed) if not isinstance(seed, np.random.SeedSequence) else -1,
         amplitude=float(amplitude), extrapolate=int(bool(extrapolate)),
         window=float(sig_vec[-1]), window_shear=float(sig_U[-1]), cutoff=float(cutoff),
+        tail_unstable=",".join(
+            (f"{k[0]}{'j' if k[1] == 0 else 'q'}" if isinstance(k, tuple) else k)
+            for k, c in plans.items()
+            if 0.0 < c.rate < 1.25 * 0.5 * abs(hcs.zeta)),
         window_short=",".join(
             (f"{k[0]}{'j' if k[1] == 0 else 'q'}" if isinstance(k, tuple) else k)
             for k, c in plans.items()
