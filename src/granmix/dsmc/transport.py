@@ -9,24 +9,31 @@ linearised Boltzmann propagator exp(-Lambda sigma) acting on the exact sources,
     f^(1) = n v0^-d l  sum_l [ int_0^inf d sigma  sum_k e^{-Lambda sigma} S_k  E_kl(sigma) ] g_l,
 
 with the relative gradients g = (grad x1, grad p/p, grad T/T), l = 1/(sqrt(pi) n
-sigma12^(d-1)), the sources S_k = -c_x d_{y_k} phi (+ the pressure force) written
-as velocity maps and reweightings of the HCS sample, and E(sigma) = exp(-M sigma) the
-backward evolution of the gradients under the zeroth-order hydrodynamics
-(d g/ds = M g).  exp(-Lambda sigma) S_k is produced by the nonlinear DSMC itself: a
-relaxed HCS sample is perturbed at amplitude eps (map and/or reweighting), evolved
-homogeneously, and the centre-of-mass fluxes j1, q (and P_xy for the shear source)
-per unit eps are recorded; odd symmetry removes the O(eps^2) terms.  This is exact
-for the Boltzmann equation in the limits N -> inf, eps -> 0 (both checked), with no
-Sonine truncation of the distribution anywhere except the composition derivative of
-the HCS shape, which enters through its measured moments (``shape_order``).
+sigma12^(d-1)), the sources S_k = -c_x d_{y_k} phi (+ the pressure force) and
+E(sigma) = exp(-M sigma) the backward evolution of the gradients under the zeroth-order
+hydrodynamics (d g/ds = M g).  exp(-Lambda sigma) S_k is produced by the nonlinear DSMC
+itself: a relaxed HCS sample is perturbed at amplitude eps by velocity maps and
+reweightings that realise the sources exactly, evolved homogeneously, and the
+centre-of-mass fluxes j1, q (and P_xy for the shear source) per unit eps are recorded;
+the fluxes are odd in eps and the O(eps^2) remainder is removed by Richardson
+extrapolation.  Exact for the Boltzmann equation in the limits N -> inf, eps -> 0, with
+no Sonine truncation anywhere except the composition derivative of the HCS *shape*,
+represented by a moment-matched projection on ``shape_order`` bounded basis functions
+(its part and the change with one function less are reported).
 
 Units: m2 = sigma2 = n = T = 1 (the dimensional outputs of ``granmix.evaluate``).
+
+References
+----------
+V. Garzó, J. M. Montanero and J. W. Dufty, Phys. Fluids 18, 083305 (2006) (GMD06):
+Chapman–Enskog equations and definitions of the coefficients.
+J. M. Montanero, A. Santos and V. Garzó, Physica A 376, 75 (2007): DSMC solution of the
+first-order Chapman–Enskog equation of a one-component granular gas (heat flux).
 """
 
 from __future__ import annotations
 
 import math
-import os
 import time
 from concurrent.futures import Executor
 from dataclasses import dataclass, field
@@ -479,14 +486,14 @@ def integrate_channels(curves: dict, sigma: np.ndarray, shear_curve, sigma_shear
             tails[(k, f)] = (t0, tz)
     if z != 0.0:
         A, B = propagator_parts(z, hcs.dzeta)
-        I = np.einsum("kl,kf->fl", A, L0) + np.einsum("kl,kf->fl", B, Lz)
+        ints = np.einsum("kl,kf->fl", A, L0) + np.einsum("kl,kf->fl", B, Lz)
     else:
         if hcs.dzeta != 0.0:
             raise ValueError("d zeta*/d x1 must vanish with zeta* = 0")
-        I = L0.T.copy()
+        ints = L0.T.copy()
     Ieta, teta = laplace_integral(shear_curve, sigma_shear, -0.5 * z, plans["U"])
     tails["U"] = teta
-    return I[0], I[1], float(Ieta), {"plans": plans, "tails": tails, "L0": L0, "Lz": Lz}
+    return ints[0], ints[1], float(Ieta), {"plans": plans, "tails": tails, "L0": L0, "Lz": Lz}
 
 
 # --------------------------------------------------------------- auxiliary runs
