@@ -682,7 +682,7 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
                       dimension: int = 3, particles: int = 20000, runs: int = 4,
                       seed: int = 0, cycles: int = 8, amplitude: float = 0.4,
                       extrapolate: bool = True, window: float | None = None,
-                      window_shear: float | None = None, window_factor: float = 6.0,
+                      window_shear: float | None = None, window_factor: float = 10.0,
                       transient: float = 20.0, ds: float = 0.1, shape_order: int = 3,
                       composition_step: float | None = None, aux_particles: int | None = None,
                       aux_runs: int | None = None, aux_duration: float = 400.0,
