@@ -92,7 +92,7 @@ def bench_transport(args):
     from granmix.dsmc.transport import TRANSPORT_NAMES, measure_transport
 
     t0 = time.process_time()
-    ds = measure_transport(mass_ratio=args.t_mass_ratio, x1=args.t_x1, alpha=args.t_alpha,
+    ds = measure_transport(mass_ratio=args.t_mass_ratio, size_ratio=1.0, x1=args.t_x1, alpha=args.t_alpha,
                            particles=args.t_particles, runs=args.t_runs,
                            cycles=args.transport_cycles, seed=1, max_workers=1)
     cpu = time.process_time() - t0

@@ -66,7 +66,7 @@ def main(argv=None):
             if kw.get("segment_length") == "old":
                 kw["segment_length"] = _default_segment_length(p)
             t0 = time.perf_counter()
-            ds = measure_tracer_diffusion(mass_ratio=mu, alpha=alpha, particles=a.particles,
+            ds = measure_tracer_diffusion(mass_ratio=mu, size_ratio=1.0, alpha=alpha, particles=a.particles,
                                           runs=a.runs, segments=a.segments,
                                           seed=a.seed + 10 * k, max_workers=1, **kw)
             row = {"alpha": alpha, "config": name, "wall_s": time.perf_counter() - t0,
@@ -81,7 +81,7 @@ def main(argv=None):
             print(f"alpha={alpha} {name}: D={row['D']:.4g}+-{row['D_err']:.2g} "
                   f"({row['wall_s']:.0f} s)", flush=True)
         if not any(h["alpha"] == alpha for h in res["hcs"]):
-            hc = simulate_hcs(mass_ratio=mu, x1=0.2, alpha=alpha, particles=a.particles,
+            hc = simulate_hcs(mass_ratio=mu, size_ratio=1.0, x1=0.2, alpha=alpha, particles=a.particles,
                               runs=a.runs, transient=20.0, duration=60.0, seed=a.seed,
                               max_workers=1)
             res["hcs"].append({"alpha": alpha, "gamma": float(hc.gamma),

@@ -104,11 +104,11 @@ def elastic_references():
         ok = np.isfinite(vals)
         mix[k] = float(vals[ok][np.argmax(rows["N"][ok])])
     return {
-        "one_component": dict(state=dict(mass_ratio=1.0, x1=0.5), values=one,
+        "one_component": dict(state=dict(mass_ratio=1.0, size_ratio=1.0, x1=0.5), values=one,
                               source="classical converged ratios (tests/reference/"
                                      "classical_hard_spheres.py): D 1.01896, eta 1.016034, "
                                      "lambda 1.025218 times the first approximations"),
-        "mixture_mu4": dict(state=dict(mass_ratio=4.0, x1=0.2), values=mix,
+        "mixture_mu4": dict(state=dict(mass_ratio=4.0, size_ratio=1.0, x1=0.2), values=mix,
                             source="KineticGas (pykingas 2.0.0) table tests/reference/"
                                    "kineticgas_hard_spheres.csv, set gmd06, highest order "
                                    "(N = 6; eta N = 5)"),
@@ -170,7 +170,7 @@ def run_inelastic(out: Path, particles, runs, cycles, seed, workers, mus=MUS, al
             if (mu, a) in done:
                 continue
             t0 = time.perf_counter()
-            ds = measure_transport(mass_ratio=mu, x1=0.2, alpha=a, particles=particles,
+            ds = measure_transport(mass_ratio=mu, size_ratio=1.0, x1=0.2, alpha=a, particles=particles,
                                    runs=runs, cycles=cycles, seed=seed + 100 * k,
                                    max_workers=workers)
             theory = {name: _theory(mass_ratio=mu, size_ratio=1.0, x1=0.2, alpha11=a,

@@ -8,113 +8,23 @@ r"""Labelled, broadcasting evaluation of the whole theory: :func:`evaluate`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 import xarray as xr
 
-from .theory import kernel as _kernel
+from . import inputs
 from . import status as st
-from .theory.parameters import INPUT_SPECS, dimension_check, invalid_mask, validate_scalar
+from .inputs import INPUT_SPECS, State
+from .models import Approximation
+from . import kernel as _kernel
 
-__all__ = ["evaluate", "Approximation", "OUTPUT_NAMES", "INPUT_NAMES", "OUTPUT_META"]
+__all__ = ["evaluate", "fluxes", "onsager_coefficients", "State", "Approximation", "OUTPUT_NAMES", "INPUT_NAMES",
+           "OUTPUT_META"]
 
-INPUT_NAMES = _kernel.INPUTS
+INPUT_NAMES = inputs.INPUT_NAMES
 OUTPUT_NAMES = ("status",) + _kernel.OUTPUTS
 
-_U_D = "sqrt(T/m2) / sigma2^(d-1)"
-_U_DP = "sqrt(T/m2) / (n sigma2^(d-1))"
-OUTPUT_META: dict[str, tuple[str, str, str]] = {
-    # name: (long name, units, reference)
-    "gamma": ("temperature ratio T1/T2", "1", "GMD06 (A2)"),
-    "gamma1": ("T1/T", "1", "GMD06 (2.11a)"),
-    "gamma2": ("T2/T", "1", "GMD06 (2.11a)"),
-    "zeta_star": ("reduced cooling rate zeta/nu0", "1", "GMD06 (A2), nu0 below (2.8)"),
-    "nu_star": ("reduced mass-flux collision frequency", "1", "GMD06 (A4)"),
-    "c1": ("fourth cumulant of species 1 (c = 2 a2)", "1", "docs/theory.md"),
-    "c2": ("fourth cumulant of species 2 (c = 2 a2)", "1", "docs/theory.md"),
-    "D_star": ("reduced mutual diffusion coefficient", "1", "GMD06 (2.8)-(2.9)"),
-    "Dp_star": ("reduced pressure diffusion coefficient", "1", "GMD06 (2.8), (2.10)"),
-    "Dprime_star": ("reduced thermal diffusion coefficient", "1", "GMD06 (2.8), (2.11)"),
-    "Dpp_star": ("reduced Dufour-like coefficient nu0 T D''/(n v0^2)", "1", "GMD06 (5.12)"),
-    "L_star": ("reduced coefficient nu0 L / v0^2", "1", "GMD06 (5.12)"),
-    "lambda_star": ("reduced coefficient nu0 lambda/(n v0^2)", "1", "GMD06 (5.12)"),
-    "eta_star": ("reduced shear viscosity nu0 eta/(rho v0^2)", "1", "GMD06 (5.11)"),
-    "kappa_T": ("Dufour coefficient (thermal-diffusion factor)", "1", "GMD06 (2.19)"),
-    "Lp_star": ("reduced L_p = -(2/(d+2)) (m1+m2) nu0 L_p / T", "1", "GMD06 Fig. 6 (erratum E4)"),
-    "D": ("mutual diffusion coefficient", _U_D, "GMD06 (2.1), (2.8)"),
-    "Dp": ("pressure diffusion coefficient", _U_DP, "GMD06 (2.1), (2.8)"),
-    "Dprime": ("thermal diffusion coefficient", _U_DP, "GMD06 (2.1), (2.8)"),
-    "Dpp": ("heat-flux coefficient of grad x1 (q = -T^2 D'' grad x1 - ...)",
-            "1 / (sqrt(m2 T) sigma2^(d-1))", "GMD06 (2.2), (2.12)"),
-    "L": ("heat-flux coefficient of grad p", _U_DP, "GMD06 (2.2), (2.13)"),
-    "lambda": ("heat-flux coefficient of grad T", _U_D, "GMD06 (2.2), (2.14)"),
-    "eta": ("shear viscosity", "sqrt(m2 T) / sigma2^(d-1)", "GMD06 (A22)-(A26)"),
-    "kappa": ("thermal conductivity", _U_D, "GMD06 (2.18)"),
-    "L_p": ("heat-flow coefficient of grad p", _U_DP, "GMD06 (2.20)"),
-    "kappa_bar": ("kappa + n L_p: coefficient of grad T when J_q is written with grad T, grad n, j1",
-                  _U_D, "GMD06 (2.21)-(2.22)"),
-    "P": ("Onsager violation P (first Sonine)", "1", "GMD06 (4.13)"),
-    "Q": ("Onsager violation Q", "1", "GMD06 (4.14)"),
-    "R": ("Onsager violation R (first Sonine; corrected (4.15), erratum E7)", "1", "GMD06 (4.15)"),
-    "P_full": ("violation of L_1q = L_q1 with the second-Sonine D''", "1", "GMD06 (4.10)"),
-    "R_full": ("violation of C_p' = 0 with the second-Sonine heat flux, 2(m1+m2)nu0 C_p'/((d+2)T)",
-               "1", "GMD06 (4.9), (4.12)"),
-    "k_perp_c": ("critical wave number of the shear modes (units 1/l_H)", "1", "GMD06 (5.25)"),
-    "k_par_c": ("largest wave number of a growing longitudinal mode (units 1/l_H)", "1", "GMD06 Sec. V"),
-    "dzeta_dx1": ("(d zeta*/d x1) at constant p, T", "1", "implicit differentiation of (A2)"),
-    "dgamma_dx1": ("(d gamma/d x1) at constant p, T", "1", "implicit differentiation of (A2)"),
-}
-
-
-@dataclass(frozen=True)
-class Approximation:
-    """Explicit approximation choices (never global state).
-
-    Parameters
-    ----------
-    dimension : int
-        2 (disks) or 3 (spheres).
-    cumulants : bool
-        Keep the fourth cumulants :math:`c_i` of the HCS distributions (the full first-
-        Sonine theory, GMD06's solid curves) or set :math:`c_i = 0` (GMD06 Appendix A).
-    equipartition : bool
-        Force :math:`T_1 = T_2 = T` (:math:`\\gamma = 1`), with the global cooling rate
-        :math:`\\zeta^* = x_1\\zeta_1^* + x_2\\zeta_2^*` (GMD06 Fig. 3, dashed lines).
-    """
-
-    dimension: int = 3
-    cumulants: bool = True
-    equipartition: bool = False
-
-    def __post_init__(self):
-        object.__setattr__(self, "dimension", dimension_check(self.dimension))
-
-    def attrs(self) -> dict:
-        return {
-            "dimension": int(self.dimension),
-            "cumulants": int(bool(self.cumulants)),
-            "equipartition": int(bool(self.equipartition)),
-            "sonine": "first Sonine for mass flux and viscosity, second Sonine for heat flux",
-            "nu0": "sqrt(pi) n sigma12^(d-1) v0, v0 = sqrt(2 T (m1+m2)/(m1 m2))",
-        }
-
-
-def _as_float_array(value):
-    if isinstance(value, xr.DataArray):
-        return value
-    try:
-        return np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        # non-numeric entries become NaN (flagged invalid), elementwise
-        arr = np.asarray(value, dtype=object)
-        flat = np.empty(arr.size, dtype=float)
-        for k, v in enumerate(arr.ravel()):
-            try:
-                flat[k] = float(v)
-            except (TypeError, ValueError):
-                flat[k] = np.nan
-        return flat.reshape(arr.shape)
+OUTPUT_META = _kernel.OUTPUT_META
+"""``name -> (long name, units, reference)`` of every output."""
 
 
 def evaluate(
@@ -130,9 +40,14 @@ def evaluate(
     sigma2=1.0,
     n=1.0,
     T=1.0,
-    dimension: int = 3,
-    cumulants: bool = True,
-    equipartition: bool = False,
+    model=None,
+    dimension=None,
+    sonine_order=None,
+    hcs_order=None,
+    hcs_closure=None,
+    cumulants=None,
+    equipartition=None,
+    errors: str = "flag",
 ) -> xr.Dataset:
     r"""Temperature ratio, cooling rate and every Navier–Stokes transport coefficient.
 
@@ -155,12 +70,33 @@ def evaluate(
     m2, sigma2, n, T : array_like, optional
         Mass and diameter of species 2, total number density and temperature (units with
         :math:`k_B = 1`, any consistent system; default 1) for the dimensional outputs.
-    dimension : {3, 2}
-        Spheres or disks.
-    cumulants : bool
-        Include the HCS cumulants :math:`c_i` (default) or use Maxwellian reference states.
-    equipartition : bool
-        Force :math:`\gamma = 1` (see :class:`Approximation`).
+    model : Approximation or str, optional
+        The approximation (:class:`granmix.models.Approximation`) or the name of a preset of
+        :data:`granmix.models.MODELS` (``"GMD06"``, ``"GMD06-Maxwellian"``).  Default: the
+        GMD06 scheme with the cumulant HCS, ``d = 3``.  Recorded in the result's ``attrs``.
+    dimension : {3, 2}, optional
+        Spheres (default) or disks.
+    sonine_order : None or int, optional
+        ``None`` (default): the GMD06 scheme (first Sonine for mass flux and viscosity, second
+        for heat).  ``N`` (1 to 40): the consistent ``N``-th Sonine approximation of every
+        flux (``docs/theory.md`` §13; in the elastic limit Chapman & Cowling's ``[D12]_N``,
+        ``[eta]_N``, ``[lambda]_{N-1}``, ``[k_T]_{N-1}``); ``N >= 2`` is needed for the heat flux.
+    hcs_order : int, optional
+        ``1`` (default): HCS cumulants :math:`c_i` (GMD06); ``0``: Maxwellian HCS; ``K`` (2 to
+        4): Sonine coefficients :math:`a_2 \dots a_{K+1}` per species (``docs/theory.md`` §14),
+        output as ``c_i = 2 a_2``, ``a3_i``, ``a4_i``, ``a5_i`` (0 above the order).
+    hcs_closure : {None, "linear", "quadratic", "full"}, optional
+        Closure of the HCS moment equations (default: ``"linear"`` for ``hcs_order <= 1``, as
+        in GMD06; :data:`granmix.models.HCS_CLOSURE_DEFAULT` above).
+    cumulants : bool, optional
+        Alias of ``hcs_order``: ``True`` = 1, ``False`` = 0 (strictly a bool).
+    equipartition : bool, optional
+        Force :math:`\gamma = 1` (default ``False``).
+    errors : {"flag", "raise"}
+        Error policy for invalid inputs, the same for scalars and arrays.  ``"flag"``
+        (default): invalid points get NaN outputs and status ``invalid_input``, the rest is
+        computed.  ``"raise"``: :class:`ValueError` naming the first invalid parameter, its
+        value (and index, for arrays) and its valid range.
 
     Returns
     -------
@@ -172,8 +108,9 @@ def evaluate(
     Raises
     ------
     ValueError
-        If every input is a scalar and one is out of range (message names the parameter
-        and its valid range), or if ``dimension`` is not 2 or 3.
+        With ``errors="raise"``, if an input is out of range; always, if the restitution
+        coefficients are given inconsistently (``alpha`` together with ``alpha11``, ...) or an
+        approximation argument is invalid.
 
     Examples
     --------
@@ -183,45 +120,17 @@ def evaluate(
     >>> [str(s) for s in r["status_text"].values]
     ['ok', 'ok']
     """
-    approx = Approximation(dimension, bool(cumulants), bool(equipartition))
-    if alpha is not None:
-        if any(a is not None for a in (alpha11, alpha22, alpha12)):
-            raise ValueError("give either alpha or alpha11/alpha22/alpha12, not both")
-        alpha11 = alpha22 = alpha12 = alpha
-    missing = [k for k, v in (("alpha11", alpha11), ("alpha22", alpha22), ("alpha12", alpha12)) if v is None]
-    if missing:
-        raise ValueError(f"missing restitution coefficient(s): {', '.join(missing)} (or give alpha)")
-    raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, alpha11=alpha11, alpha22=alpha22,
-               alpha12=alpha12, m2=m2, sigma2=sigma2, n=n, T=T)
-    values = {k: _as_float_array(v) for k, v in raw.items()}
-
-    use_xr = any(isinstance(v, xr.DataArray) for v in values.values())
-    if use_xr:
-        das = xr.broadcast(*[v if isinstance(v, xr.DataArray) else xr.DataArray(v) for v in values.values()])
-        dims = das[0].dims
-        coords = das[0].coords
-        arrays = [np.asarray(da.transpose(*dims).values, dtype=float) for da in das]
-    else:
-        arrays = np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in values.values()])
-        shape = arrays[0].shape
-        dims = ("point",) if len(shape) == 1 else tuple(f"dim_{k}" for k in range(len(shape)))
-        coords = None
-    shape = arrays[0].shape
-    scalar = len(shape) == 0
-
-    valid = np.ones(shape, dtype=bool)
-    for name, arr in zip(INPUT_NAMES, arrays):
-        bad = invalid_mask(name, arr)
-        if scalar and bool(bad):
-            validate_scalar(name, raw[name])  # raises with the message
-        valid &= ~bad
-
-    columns = tuple(np.ascontiguousarray(a, dtype=float).reshape(-1) for a in arrays)
+    approx = Approximation.resolve(model, dimension=dimension, sonine_order=sonine_order, hcs_order=hcs_order,
+                                   hcs_closure=hcs_closure, cumulants=cumulants, equipartition=equipartition)
+    alphas, names = inputs.resolve_restitution(alpha, alpha11, alpha22, alpha12)
+    raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
+    batch = inputs.prepare(raw, names, errors)
+    dims, coords, shape = batch.dims, batch.coords, batch.shape
+    columns = batch.columns()
     npts = columns[0].shape[0]
     out = np.empty((npts, len(_kernel.OUTPUTS)), dtype=float)
     code = np.empty(npts, dtype=np.int64)
-    _kernel.evaluate_batch(columns, np.ascontiguousarray(valid).reshape(-1), float(approx.dimension),
-                           approx.cumulants, approx.equipartition, out, code)
+    _kernel.run_batch(approx, columns, np.ascontiguousarray(batch.valid).reshape(-1), out, code)
 
     data_vars = {}
     code_arr = code.reshape(shape)
@@ -230,11 +139,155 @@ def evaluate(
     for k, name in enumerate(_kernel.OUTPUTS):
         long_name, units, ref = OUTPUT_META[name]
         data_vars[name] = (dims, out[:, k].reshape(shape), {"long_name": long_name, "units": units,
-                                                           "reference": ref})
-    for name, arr in zip(INPUT_NAMES, arrays):
+                                                           "reference": ref, "model": approx.name})
+    for name in INPUT_NAMES:
+        arr = batch.arrays[name]
         data_vars["input_" + name] = (dims, arr, {"long_name": f"input {name}",
                                                   "valid_range": INPUT_SPECS[name].range_text()})
     attrs = approx.attrs()
     attrs["source"] = ("granmix: Garzó, Montanero & Dufty, Phys. Fluids 18, 083305 (2006) "
                        "and docs/theory.md")
     return xr.Dataset(data_vars, coords=coords, attrs=attrs)
+
+
+def onsager_coefficients(result) -> xr.Dataset:
+    r"""Onsager phenomenological coefficients (GMD06 (4.6)–(4.9)) of an :func:`evaluate` result.
+
+    Evaluates the same states with the species labels exchanged (same approximation) and
+    passes both to :func:`granmix.analyses.onsager.phenomenological_coefficients`, so that
+    :math:`L_{12} = L_{21}` is a test of the computed coefficients, not an assumption.
+
+    Parameters
+    ----------
+    result : xarray.Dataset
+        Output of :func:`evaluate`.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``L11, L12, L21, L22, L1q, Lq1, Lq2, Lqq, C_p, C_p_prime``.
+
+    Examples
+    --------
+    >>> c = onsager_coefficients(evaluate(4, 1, 0.2, alpha=0.8))
+    >>> bool(abs(float(c["L12"] - c["L21"])) < 1e-12 * abs(float(c["L11"])))
+    True
+    """
+    from .analyses.onsager import phenomenological_coefficients
+
+    values = {k: np.asarray(result["input_" + k]) for k in INPUT_NAMES}
+    swapped = evaluate(**inputs.relabelled(values), model=Approximation.from_attrs(result.attrs))
+    return phenomenological_coefficients(result, swapped)
+
+
+def _vector(name, value, d):
+    """A gradient as a float array whose last axis is the d vector components (0 if None)."""
+    if value is None:
+        return np.zeros(d)
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim == 0 or arr.shape[-1] != d:
+        raise ValueError(f"invalid {name} of shape {arr.shape}: the last axis must hold the {d} components (d = {d})")
+    return arr
+
+
+def _tensor(name, value, d):
+    if value is None:
+        return np.zeros((d, d))
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim < 2 or arr.shape[-2:] != (d, d):
+        raise ValueError(f"invalid {name} of shape {arr.shape}: the last two axes must be {d} x {d} (d = {d})")
+    return arr
+
+
+def fluxes(state, grad_x1=None, grad_p=None, grad_T=None, grad_u=None, *, model=None, errors: str = "flag",
+           **options) -> xr.Dataset:
+    r"""Navier–Stokes fluxes of the mixture for given gradients (GMD06 (2.1)–(2.3), (2.15)).
+
+    .. math::
+
+        \mathbf{j}_1 &= -\frac{m_1m_2n}{\rho}D\nabla x_1 - \frac{\rho}{p}D_p\nabla p
+                       - \frac{\rho}{T}D'\nabla T = -\mathbf{j}_2,\\
+        \mathbf{q} &= -T^2D''\nabla x_1 - L\nabla p - \lambda\nabla T,\qquad
+        \mathbf{J}_q = \mathbf{q} - \frac{d+2}{2}T\Big(\frac{\mathbf{j}_1}{m_1}
+                       + \frac{\mathbf{j}_2}{m_2}\Big),\\
+        P_{k\ell} &= p\delta_{k\ell} - \eta\Big(\partial_\ell u_k + \partial_k u_\ell
+                     - \frac{2}{d}\delta_{k\ell}\nabla\cdot\mathbf{u}\Big).
+
+    Parameters
+    ----------
+    state : State, mapping or xarray.Dataset
+        A :class:`granmix.inputs.State` (or a mapping of its fields), evaluated here with
+        ``model``/``options`` under the error policy ``errors``; or the result of
+        :func:`evaluate` (then no approximation option may be given: its model is used).
+    grad_x1, grad_p, grad_T : array_like, optional
+        :math:`\nabla x_1` (units 1/length), :math:`\nabla p` (pressure/length),
+        :math:`\nabla T` (temperature/length) in the units of the state; the last axis holds
+        the :math:`d` Cartesian components, leading axes broadcast against the state.
+        Default 0.
+    grad_u : array_like, optional
+        Velocity gradient ``grad_u[..., k, l]`` :math:`= \partial u_k/\partial x_\ell`
+        (1/time), last two axes :math:`d \times d`.  Default 0.
+    model, errors, **options
+        As in :func:`evaluate`.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``j1``, ``j2`` (mass fluxes, mass/(length^(d-1) time)), ``q`` (heat flux), ``J_q``
+        (heat flow), with the vector dimension ``component``; ``P`` (pressure tensor,
+        dimensions ``component, component_2``); ``p``; ``status``; attrs of the evaluation
+        (model).
+
+    References
+    ----------
+    GMD06 Eqs. (2.1)–(2.3), (2.15)–(2.17).
+
+    Examples
+    --------
+    >>> f = fluxes(State(4.0, 1.0, 0.2, alpha=0.9), grad_T=[0.0, 0.0, 1e-3])
+    >>> [round(float(v), 12) for v in f["j1"] + f["j2"]]
+    [0.0, 0.0, 0.0]
+    >>> bool(float(f["q"][2]) < 0)     # heat flows down the temperature gradient
+    True
+    """
+    if isinstance(state, xr.Dataset):
+        if model is not None or options:
+            raise ValueError("give the approximation either through the evaluated state or as options, not both")
+        r = state
+    else:
+        s = state if isinstance(state, inputs.State) else inputs.State(**dict(state))
+        r = evaluate(**s.arguments(), model=model, errors=errors, **options)
+    d = int(r.attrs["dimension"])
+    gx, gp, gT = (_vector(k, v, d) for k, v in (("grad_x1", grad_x1), ("grad_p", grad_p), ("grad_T", grad_T)))
+    gu = _tensor("grad_u", grad_u, d)
+    c = {k: np.asarray(r[k])[..., None] for k in ("D", "Dp", "Dprime", "Dpp", "L", "lambda", "eta")}
+    i = {k: np.asarray(r["input_" + k])[..., None] for k in INPUT_NAMES}
+    m2, n, T = i["m2"], i["n"], i["T"]
+    m1 = i["mass_ratio"] * m2
+    rho = n * (i["x1"] * m1 + (1.0 - i["x1"]) * m2)
+    p = n * T
+    j1 = -(m1 * m2 * n / rho) * c["D"] * gx - (rho / p) * c["Dp"] * gp - (rho / T) * c["Dprime"] * gT
+    j2 = -j1
+    q = -T * T * c["Dpp"] * gx - c["L"] * gp - c["lambda"] * gT
+    J_q = q - 0.5 * (d + 2.0) * T * (j1 / m1 + j2 / m2)
+    eye = np.eye(d)
+    strain = gu + np.swapaxes(gu, -1, -2) - 2.0 / d * np.trace(gu, axis1=-2, axis2=-1)[..., None, None] * eye
+    P = p[..., None] * eye - c["eta"][..., None] * strain
+    lead = np.broadcast_shapes(j1.shape, J_q.shape)[:-1]
+    state_dims = tuple(r["D"].dims)
+    dims = state_dims if lead == np.shape(r["D"]) else tuple(f"dim_{k}" for k in range(len(lead)))
+    vec = dims + ("component",)
+    shape = lead + (d,)
+    data = {
+        "j1": (vec, np.broadcast_to(j1, shape), {"long_name": "mass flux of species 1", "reference": "GMD06 (2.1)"}),
+        "j2": (vec, np.broadcast_to(j2, shape), {"long_name": "mass flux of species 2 (= -j1)"}),
+        "q": (vec, np.broadcast_to(q, shape), {"long_name": "heat flux", "reference": "GMD06 (2.2)"}),
+        "J_q": (vec, np.broadcast_to(J_q, shape), {"long_name": "heat flow q - (d+2)/2 T sum_i j_i/m_i",
+                                                   "reference": "GMD06 (2.15)"}),
+        "P": (vec + ("component_2",), np.broadcast_to(P, lead + (d, d)),
+              {"long_name": "pressure tensor", "reference": "GMD06 (2.3)"}),
+        "p": (dims, np.broadcast_to(p[..., 0], lead), {"long_name": "hydrostatic pressure n T"}),
+        "status": (dims, np.broadcast_to(np.asarray(r["status"]), lead), r["status"].attrs),
+    }
+    coords = r.coords if dims == state_dims else None
+    return xr.Dataset(data, coords=coords, attrs=dict(r.attrs))

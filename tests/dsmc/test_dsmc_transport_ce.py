@@ -35,7 +35,7 @@ def _close(ds, name, ref, rel):
 
 
 def test_elastic_one_component_converged_values():
-    ds = measure_transport(mass_ratio=1.0, x1=0.5, alpha=1.0, seed=11, **SMALL)
+    ds = measure_transport(mass_ratio=1.0, size_ratio=1.0, x1=0.5, alpha=1.0, seed=11, **SMALL)
     _close(ds, "D", C.SELF_DIFFUSION_CONVERGED_RATIO_ISSUE * D1, 0.12)
     _close(ds, "lambda", C.LAMBDA_CONVERGED_RATIO * LAM1, 0.12)
     _close(ds, "eta", C.ETA_CONVERGED_RATIO * ETA1, 0.12)
@@ -52,7 +52,7 @@ def test_elastic_one_component_converged_values():
 
 
 def test_elastic_mixture_against_kineticgas():
-    ds = measure_transport(mass_ratio=4.0, x1=0.2, alpha=1.0, seed=12, **SMALL)
+    ds = measure_transport(mass_ratio=4.0, size_ratio=1.0, x1=0.2, alpha=1.0, seed=12, **SMALL)
     rows = KG.select(KG.load(), set="gmd06", mass_ratio=4.0, size_ratio=1.0, x1=0.2)
     top = int(np.argmax(rows["N"]))
     for name in ("D", "Dp", "Dpp", "L", "lambda", "kappa"):
@@ -68,11 +68,11 @@ def test_overlap_with_tracer_diffusion_and_shear_viscosity():
     """Mechanically equivalent species at alpha = 0.8: the mutual diffusion coefficient
     equals the self-diffusion (tracer) coefficient and eta is the one of the existing
     shear-relaxation method - three independent measurements of the same numbers."""
-    ds = measure_transport(mass_ratio=1.0, x1=0.5, alpha=0.8, seed=13, aux_duration=40.0,
+    ds = measure_transport(mass_ratio=1.0, size_ratio=1.0, x1=0.5, alpha=0.8, seed=13, aux_duration=40.0,
                            shape_order=1, **SMALL)
-    tr = measure_tracer_diffusion(mass_ratio=1.0, alpha=0.8, particles=3000, runs=2,
+    tr = measure_tracer_diffusion(mass_ratio=1.0, size_ratio=1.0, alpha=0.8, particles=3000, runs=2,
                                   segments=6, seed=14, max_workers=1)
-    sv = measure_shear_viscosity(mass_ratio=1.0, x1=0.5, alpha=0.8, particles=3000, runs=2,
+    sv = measure_shear_viscosity(mass_ratio=1.0, size_ratio=1.0, x1=0.5, alpha=0.8, particles=3000, runs=2,
                                  relaxations=80, seed=15, max_workers=1)
     for a, b in ((ds.D, tr.D), (ds.eta, sv.eta)):
         name = a.name
@@ -83,7 +83,7 @@ def test_overlap_with_tracer_diffusion_and_shear_viscosity():
 
 
 def test_reproducible_and_executor_independent():
-    kw = dict(mass_ratio=2.0, x1=0.4, alpha=1.0, particles=800, runs=2, cycles=1,
+    kw = dict(mass_ratio=2.0, size_ratio=1.0, x1=0.4, alpha=1.0, particles=800, runs=2, cycles=1,
               main_repeat=1, window=2.0, window_shear=2.0, seed=5)
     a = measure_transport(max_workers=1, **kw)
     b = measure_transport(max_workers=1, **kw)
@@ -109,4 +109,5 @@ def test_reproducible_and_executor_independent():
 ])
 def test_input_validation(kw, name):
     with pytest.raises(ValueError, match=name.split()[0]):
-        measure_transport(**{**dict(particles=400, runs=2, cycles=1, max_workers=1), **kw})
+        measure_transport(**{**dict(mass_ratio=1.0, size_ratio=1.0, x1=0.5, alpha=1.0, particles=400,
+                                 runs=2, cycles=1, max_workers=1), **kw})

@@ -3,7 +3,8 @@ r"""Analysis commands of the ``granmix`` CLI: ``figures``, ``modes`` and ``onsag
 :func:`register` is called by :mod:`granmix.cli` once its ``app`` exists.  The commands
 only format what :func:`granmix.evaluate`, :mod:`granmix.analyses.stability`,
 :mod:`granmix.analyses.onsager` and :mod:`granmix.figures` compute.  Input errors are reported
-as one line on stderr with exit code 2 (``granmix.cli.InputError``).
+as one line on stderr with exit code 2 (:class:`granmix.cli.state.InputError`); the shared
+state options come from :mod:`granmix.cli.state`.
 """
 
 from __future__ import annotations
@@ -15,6 +16,8 @@ from typing import List, Optional
 
 import numpy as np
 import typer
+
+from .state import with_state_options
 
 __all__ = ["register", "ONSAGER_MEANINGS"]
 
@@ -63,7 +66,7 @@ def figures_command(
 ):
     """Draw GMD06 Figs. 1-10 (images, CSV of the plotted data, JSON of the conditions)."""
     from .. import figures
-    from . import _fail
+    from .state import fail as _fail
 
     formats = [f.lower().lstrip(".") for f in (fmt or ["png", "pdf"])]
     ok = figures.supported_formats()
@@ -89,7 +92,8 @@ def modes_command(
 ):
     """Hydrodynamic modes s(k) of the HCS (GMD06 Sec. V), critical wave numbers, stable box."""
     from ..analyses import stability
-    from . import _fail
+    from ..inputs import mean_free_path, sigma12
+    from .state import fail as _fail
 
     inputs, dimension = state.inputs, state.dimension
     try:
@@ -122,8 +126,7 @@ def modes_command(
     lam_par = float(stability.critical_wavelength(kpar)) if math.isfinite(kpar) else float("nan")
     box_lh, box = (float(v) for v in stability.max_stable_box(r))
     box_sigma2 = box / inputs["sigma2"]
-    sig12 = 0.5 * (inputs["size_ratio"] + 1.0) * inputs["sigma2"]
-    l_h = float(stability.mean_free_path(inputs["n"], sig12, dimension))
+    l_h = float(mean_free_path(inputs["n"], sigma12(inputs["size_ratio"], inputs["sigma2"]), dimension))
     if plot is not None:
         from .. import figures
 
@@ -189,10 +192,11 @@ def onsager_command(
 ):
     """Onsager phenomenological coefficients (4.6)-(4.9) and the violations P, Q, R (GMD06 Sec. IV)."""
     from ..analyses import onsager
+    from ..api import onsager_coefficients
 
     r = state.evaluate()
     status_text = str(r["status_text"].values)
-    c = onsager.phenomenological_coefficients(r)
+    c = onsager_coefficients(r)
     values = {k: float(c[k]) for k in ("L11", "L12", "L21", "L22", "L1q", "Lq1", "Lq2", "Lqq", "C_p", "C_p_prime")}
     for k in ("P", "Q", "R"):
         values[k] = float(r[k])
@@ -224,7 +228,6 @@ def onsager_command(
 def register(app: typer.Typer) -> None:
     """Add the ``figures``, ``modes`` and ``onsager`` commands to ``app``."""
     app.command("figures")(figures_command)
-    from . import with_state_options
 
     app.command("modes")(with_state_options(modes_command))
     app.command("onsager")(with_state_options(onsager_command))

@@ -22,6 +22,7 @@ from typing import Callable, Sequence
 import numpy as np
 import xarray as xr
 
+from ..inputs import resolve_restitution
 from . import kernel as K
 from ._params import MixtureParams, check_int, check_positive, validate_mixture
 from .engine import DRIFT_TOL, HomogeneousDSMC, _as_seedseq
@@ -38,11 +39,26 @@ UNITS = "m2 = sigma2 = n = 1; dimensional transport coefficients at T = 1"
 
 
 # --------------------------------------------------------------------------- helpers
-def _resolve_alphas(alpha, alpha11, alpha22, alpha12):
-    base = 1.0 if alpha is None else alpha
-    return (base if alpha11 is None else alpha11,
-            base if alpha22 is None else alpha22,
-            base if alpha12 is None else alpha12)
+def restitution(alpha=None, alpha11=None, alpha22=None, alpha12=None, *, tracer: bool = False):
+    """(alpha11, alpha22, alpha12) by the rule of :func:`granmix.inputs.resolve_restitution`:
+    the common ``alpha`` or all three separate coefficients, not both, nothing defaulted.
+
+    In the tracer problem alpha11 (tracer-tracer) plays no role: ``alpha`` or both of
+    ``alpha22``, ``alpha12`` are required and alpha11 is returned as 1.
+    """
+    if tracer:
+        if alpha11 is not None:
+            raise ValueError("alpha11 plays no role for a tracer (x1 -> 0): give alpha or "
+                             "alpha22 and alpha12")
+        if alpha is None:
+            vals, _ = resolve_restitution(None, 1.0, alpha22, alpha12)
+            vals["alpha11"] = 1.0
+        else:
+            vals, _ = resolve_restitution(alpha, None, alpha22, alpha12)
+            vals["alpha11"] = 1.0
+    else:
+        vals, _ = resolve_restitution(alpha, alpha11, alpha22, alpha12)
+    return vals["alpha11"], vals["alpha22"], vals["alpha12"]
 
 
 def _params_from_dict(pd: dict) -> MixtureParams:
@@ -166,7 +182,7 @@ def _hcs_task(pd: dict, particles: int, ss, tracer: bool, tracers, transient: fl
     return out
 
 
-def simulate_hcs(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: float = 0.5,
+def simulate_hcs(mass_ratio: float, size_ratio: float, x1: float | None = None,
                  alpha: float | None = None, alpha11: float | None = None,
                  alpha22: float | None = None, alpha12: float | None = None,
                  dimension: int = 3, particles: int = 20000, runs: int = 4, seed: int = 0,
@@ -177,8 +193,9 @@ def simulate_hcs(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: float = 0
                  progress: Callable[[int, int], None] | None = None) -> xr.Dataset:
     """Homogeneous cooling state of the binary mixture by DSMC.
 
-    ``alpha`` sets all three coefficients of restitution; ``alpha11``, ``alpha22``,
-    ``alpha12`` override it individually.  ``transient`` and ``duration`` are in the
+    The state is required, as in :func:`granmix.evaluate`: ``mass_ratio``, ``size_ratio``,
+    ``x1`` (not with ``tracer=True``) and either the common ``alpha`` or all three of
+    ``alpha11``, ``alpha22``, ``alpha12``.  ``transient`` and ``duration`` are in the
     scaled time s = int nu0 dt (one unit of s is about two collisions per particle
     for equal species).  With ``tracer=True`` species 1 are test particles (x1 -> 0).
 
@@ -193,7 +210,10 @@ def simulate_hcs(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: float = 0
     ``phi`` (species, c) with c = |V|/sqrt(2 T_i/m_i) next to ``phi_maxwell`` and
     ``phi_sonine`` (first-Sonine form with the measured c_i).
     """
-    a11, a22, a12 = _resolve_alphas(alpha, alpha11, alpha22, alpha12)
+    if x1 is None and not tracer:
+        raise ValueError("x1 is required (mole fraction of species 1 in (0, 1); "
+                         "or tracer=True for x1 -> 0)")
+    a11, a22, a12 = restitution(alpha, alpha11, alpha22, alpha12, tracer=tracer)
     p = validate_mixture(mass_ratio, size_ratio, x1, a11, a22, a12, dimension,
                          tracer=tracer)
     _check_run_args(particles, runs, seed)
@@ -375,7 +395,7 @@ def _default_segment_length(p: MixtureParams) -> float:
     return 16.0 / rate
 
 
-def measure_tracer_diffusion(mass_ratio: float = 1.0, size_ratio: float = 1.0,
+def measure_tracer_diffusion(mass_ratio: float, size_ratio: float,
                              alpha: float | None = None, alpha22: float | None = None,
                              alpha12: float | None = None, dimension: int = 3,
                              particles: int = 20000, tracers: int | None = None,
@@ -417,8 +437,8 @@ def measure_tracer_diffusion(mass_ratio: float = 1.0, size_ratio: float = 1.0,
     Reported dimensionally at n = T = 1 (D = (D/nu0) nu0(T=1)); errors are
     delete-one jackknife errors over all ``runs * segments`` segments.
     """
-    a11, a22, a12 = _resolve_alphas(alpha, None, alpha22, alpha12)
-    p = validate_mixture(mass_ratio, size_ratio, 0.5, 1.0, a22, a12, dimension, tracer=True)
+    a11, a22, a12 = restitution(alpha, None, alpha22, alpha12, tracer=True)
+    p = validate_mixture(mass_ratio, size_ratio, None, a11, a22, a12, dimension, tracer=True)
     _check_run_args(particles, runs, seed)
     tracers = particles if tracers is None else check_int("tracers", tracers, 1)
     segments = check_int("segments", segments, 1)
@@ -598,8 +618,8 @@ def _default_relax_length(p: MixtureParams) -> float:
     return 8.0 * slow * 2.0 / (1.0 + min(p.alpha11, p.alpha22, p.alpha12))
 
 
-def measure_shear_viscosity(mass_ratio: float = 1.0, size_ratio: float = 1.0,
-                            x1: float = 0.5, alpha: float | None = None,
+def measure_shear_viscosity(mass_ratio: float, size_ratio: float,
+                            x1: float, alpha: float | None = None,
                             alpha11: float | None = None, alpha22: float | None = None,
                             alpha12: float | None = None, dimension: int = 3,
                             particles: int = 20000, runs: int = 4, seed: int = 0,
@@ -633,7 +653,7 @@ def measure_shear_viscosity(mass_ratio: float = 1.0, size_ratio: float = 1.0,
     2 eps and ``eta = (4 eta(eps) - eta(2 eps))/3`` removes that term (Richardson);
     ``eta_eps`` and ``eta_2eps`` are reported too.
     """
-    a11, a22, a12 = _resolve_alphas(alpha, alpha11, alpha22, alpha12)
+    a11, a22, a12 = restitution(alpha, alpha11, alpha22, alpha12)
     p = validate_mixture(mass_ratio, size_ratio, x1, a11, a22, a12, dimension)
     _check_run_args(particles, runs, seed)
     relaxations = check_int("relaxations", relaxations, 1)

@@ -45,7 +45,7 @@ import xarray as xr
 from . import kernel as K
 from ._params import MixtureParams, check_int, check_positive, validate_mixture
 from .engine import DRIFT_TOL, HomogeneousDSMC, _as_seedseq
-from .experiments import NU0_DEFINITION, _nsteps, _resolve_alphas, run_ensemble
+from .experiments import NU0_DEFINITION, _nsteps, restitution, run_ensemble
 from .sonine import maxwell_moment, shape_basis
 
 __all__ = ["measure_transport", "SourceSpec", "source_specs", "gradient_propagator",
@@ -676,7 +676,7 @@ def _flux_now(sim) -> np.ndarray:
 
 
 # -------------------------------------------------------------------- front end
-def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: float = 0.5,
+def measure_transport(mass_ratio: float, size_ratio: float, x1: float,
                       alpha: float | None = None, alpha11: float | None = None,
                       alpha22: float | None = None, alpha12: float | None = None,
                       dimension: int = 3, particles: int = 20000, runs: int = 4,
@@ -701,7 +701,8 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
     Parameters
     ----------
     mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, dimension
-        The mixture (``alpha`` sets all three restitution coefficients).
+        The mixture, required as in :func:`granmix.evaluate`: the common ``alpha`` or
+        all three of ``alpha11``, ``alpha22``, ``alpha12`` (not both).
     particles : int
         Particles per run.
     runs : int
@@ -746,7 +747,7 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
         errors, the response curves, and attrs with the parameters, windows, costs
         and the convergence and nonlinearity checks.
     """
-    a11, a22, a12 = _resolve_alphas(alpha, alpha11, alpha22, alpha12)
+    a11, a22, a12 = restitution(alpha, alpha11, alpha22, alpha12)
     p = validate_mixture(mass_ratio, size_ratio, x1, a11, a22, a12, dimension)
     particles = check_int("particles", particles, 4)
     runs = check_int("runs", runs, 1)
@@ -901,6 +902,16 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
     # the same with the curves followed further (half the levels): the change measures
     # the dependence on the cut-off and on the exponential tail model
     plans2 = plan_all(cv_m, sig_vec, cu_m, sig_U, hcs, 0.5 * cutoff, se_curves, 2.5)
+    # followed further, a noisy tail can come out slower than the growth e^(zeta* s/2) of
+    # the propagator (no finite tail integral): the check then integrates that curve to
+    # its halved cut-off without a tail model (a change of the cut-off all the same)
+    check_no_tail = []
+    for key, c in plans2.items():
+        w = 0.5 * abs(hcs.zeta)
+        if 0.0 < c.rate <= w:
+            plans2[key] = Cutoff(c.ncut, c.lo, 0.0)
+            check_no_tail.append(f"{key[0]}{'j' if key[1] == 0 else 'q'}" if isinstance(key, tuple)
+                                 else key)
     est = estimate(mean, plans=plans)
     tot = resp.sum(axis=0)
     loo = [estimate((tot - resp[k]) / (G - 1), plans=plans) for k in range(G)]
@@ -1005,6 +1016,7 @@ def measure_transport(mass_ratio: float = 1.0, size_ratio: float = 1.0, x1: floa
         tail_fractions=";".join(
             f"{nm}:{_tail_fraction(est['_info'], nm):.3g}" for nm in ("xj", "xq", "pj", "pq",
                                                                      "Tj", "Tq", "U")),
+        cutoff_check_no_tail=",".join(check_no_tail),
         window_factor=float(window_factor),
         tau_j=tau["j"], tau_q=tau["q"], tau_pxy=tau["pxy"], ds=float(ds),
         transient=float(transient or 0.0), shape_order=int(0 if elastic else shape_order),

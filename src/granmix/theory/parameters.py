@@ -10,32 +10,31 @@ is described, in reduced form, by
 
 The functions below give the combinations that appear throughout the theory
 (Garzó, Montanero & Dufty, *Mass and heat fluxes for a binary granular mixture at low
-density*, hereafter GMD06, Sec. II and Appendix A).  All are dimensionless.
+density*, hereafter GMD06, Sec. II and Appendix A).  All are dimensionless.  Validation of
+the inputs and the reduction scales are in :mod:`granmix.inputs`.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
 
-import numpy as np
 from numba.extending import overload
 
 from .._jit import jitable
 
 __all__ = [
+    "Mixture",
+    "mixture",
+    "with_x1",
+    "Pair",
+    "species_pair",
+    "swapped",
     "mass_fractions",
     "size_factors",
     "dimension_prefactor",
     "cross_section_power",
-    "InputSpec",
-    "INPUT_SPECS",
-    "validate_scalar",
-    "invalid_mask",
-    "SUPPORTED_DIMENSIONS",
 ]
-
-SUPPORTED_DIMENSIONS = (2, 3)
 
 
 @jitable
@@ -182,95 +181,152 @@ def _dimension_prefactor_jit(d):
     return impl
 
 
-# ----------------------------------------------------------------------------------------
-# input validation
-# ----------------------------------------------------------------------------------------
+class Mixture(NamedTuple):
+    """The reduced mechanical parameters of one mixture, with the combinations used everywhere.
+
+    All fields are dimensionless (floats, or arrays from Python); build it with
+    :func:`mixture`.
+    """
+
+    mass_ratio: float
+    r""":math:`\mu = m_1/m_2`."""
+    size_ratio: float
+    r""":math:`\omega = \sigma_1/\sigma_2`."""
+    x1: float
+    """Mole fraction :math:`x_1 = n_1/n`."""
+    x2: float
+    """:math:`x_2 = 1 - x_1`."""
+    mu12: float
+    r""":math:`\mu_{12} = m_1/(m_1+m_2)`."""
+    mu21: float
+    r""":math:`\mu_{21} = m_2/(m_1+m_2)`."""
+    s11: float
+    r""":math:`(\sigma_1/\sigma_{12})^{d-1}`."""
+    s22: float
+    r""":math:`(\sigma_2/\sigma_{12})^{d-1}`."""
+    alpha11: float
+    alpha22: float
+    alpha12: float
 
 
-@dataclass(frozen=True)
-class InputSpec:
-    """Name, valid range and default of one input of :func:`granmix.evaluate`."""
+@jitable
+def mixture(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, d):
+    r"""The :class:`Mixture` record of a state (mass fractions and size factors included).
 
-    name: str
-    lower: float
-    upper: float
-    lower_open: bool
-    upper_open: bool
-    default: float | None
-    description: str
+    Parameters
+    ----------
+    mass_ratio, size_ratio : array_like
+        :math:`m_1/m_2` and :math:`\sigma_1/\sigma_2`, dimensionless, > 0.
+    x1 : array_like
+        Mole fraction of species 1, dimensionless, in (0, 1).
+    alpha11, alpha22, alpha12 : array_like
+        Restitution coefficients, dimensionless, in (0, 1].
+    d : int or float
+        Spatial dimension.
 
-    def range_text(self) -> str:
-        lo = "(" if self.lower_open else "["
-        hi = ")" if self.upper_open else "]"
-        upper = "inf" if math.isinf(self.upper) else f"{self.upper:g}"
-        return f"{lo}{self.lower:g}, {upper}{hi}"
-
-    def ok(self, value):
-        """Elementwise: finite and inside the valid range."""
-        v = np.asarray(value, dtype=float)
-        with np.errstate(invalid="ignore"):
-            good = np.isfinite(v)
-            good &= (v > self.lower) if self.lower_open else (v >= self.lower)
-            if not math.isinf(self.upper):
-                good &= (v < self.upper) if self.upper_open else (v <= self.upper)
-        return good
-
-
-INPUT_SPECS: dict[str, InputSpec] = {
-    s.name: s
-    for s in [
-        InputSpec("mass_ratio", 0.0, math.inf, True, True, None, "m1/m2"),
-        InputSpec("size_ratio", 0.0, math.inf, True, True, None, "sigma1/sigma2"),
-        InputSpec("x1", 0.0, 1.0, True, True, None, "mole fraction n1/n"),
-        InputSpec("alpha11", 0.0, 1.0, True, False, None, "restitution 1-1"),
-        InputSpec("alpha22", 0.0, 1.0, True, False, None, "restitution 2-2"),
-        InputSpec("alpha12", 0.0, 1.0, True, False, None, "restitution 1-2"),
-        InputSpec("alpha", 0.0, 1.0, True, False, None, "common restitution coefficient"),
-        InputSpec("m2", 0.0, math.inf, True, True, 1.0, "mass of species 2"),
-        InputSpec("sigma2", 0.0, math.inf, True, True, 1.0, "diameter of species 2"),
-        InputSpec("n", 0.0, math.inf, True, True, 1.0, "total number density"),
-        InputSpec("T", 0.0, math.inf, True, True, 1.0, "temperature (k_B = 1)"),
-    ]
-}
-
-
-def _message(spec: InputSpec, value) -> str:
-    return f"invalid {spec.name}={value!r}: must be a finite number in {spec.range_text()}"
-
-
-def validate_scalar(name: str, value) -> float:
-    """Return ``float(value)`` or raise :class:`ValueError` naming the parameter and range.
+    Returns
+    -------
+    Mixture
 
     Examples
     --------
-    >>> validate_scalar("x1", 0.2)
-    0.2
-    >>> validate_scalar("alpha12", 1.5)
-    Traceback (most recent call last):
-    ...
-    ValueError: invalid alpha12=1.5: must be a finite number in (0, 1]
+    >>> m = mixture(4.0, 1.0, 0.2, 0.9, 0.9, 0.9, 3)
+    >>> round(m.mu12, 12), m.x2, m.s11
+    (0.8, 0.8, 1.0)
     """
-    spec = INPUT_SPECS[name]
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(_message(spec, value)) from None
-    if not bool(spec.ok(v)):
-        raise ValueError(_message(spec, value))
-    return v
+    mu12, mu21 = mass_fractions(mass_ratio)
+    s11, s22 = size_factors(size_ratio, d)
+    return Mixture(mass_ratio, size_ratio, x1, 1.0 - x1, mu12, mu21, s11, s22, alpha11, alpha22, alpha12)
 
 
-def invalid_mask(name: str, values) -> np.ndarray:
-    """Boolean array, True where ``values`` is outside the valid range of ``name``."""
-    return ~INPUT_SPECS[name].ok(values)
+@jitable
+def with_x1(m, x1):
+    r"""The :class:`Mixture` ``m`` at another mole fraction ``x1`` (real or complex).
+
+    Used for complex-step derivatives along :math:`x_1`.
+
+    Examples
+    --------
+    >>> with_x1(mixture(4.0, 1.0, 0.2, 0.9, 0.9, 0.9, 3), 0.5).x2
+    0.5
+    """
+    return Mixture(m.mass_ratio, m.size_ratio, x1, 1.0 - x1, m.mu12, m.mu21, m.s11, m.s22, m.alpha11, m.alpha22,
+                   m.alpha12)
 
 
-def dimension_check(dimension) -> int:
-    """Validate the spatial dimension (2 or 3)."""
-    try:
-        d = int(dimension)
-    except (TypeError, ValueError):
-        d = None
-    if d is None or d != dimension or d not in SUPPORTED_DIMENSIONS:
-        raise ValueError(f"invalid dimension={dimension!r}: must be 2 (disks) or 3 (spheres)")
-    return d
+class Pair(NamedTuple):
+    r"""An ordered pair of species :math:`(i, j)` at a homogeneous cooling state.
+
+    Every collision integral of species :math:`i` with partner :math:`j` takes one record, so
+    that the arguments are named once and cannot be swapped by accident; the pair
+    :math:`(j, i)` is :func:`swapped`.  All fields are dimensionless.
+    """
+
+    x_i: float
+    """Mole fraction of species :math:`i`."""
+    x_j: float
+    """Mole fraction of the partner :math:`j`."""
+    s_ii: float
+    r""":math:`(\sigma_i/\sigma_{12})^{d-1}`."""
+    s_jj: float
+    r""":math:`(\sigma_j/\sigma_{12})^{d-1}`."""
+    mu_ij: float
+    r""":math:`\mu_{ij} = m_i/(m_i+m_j)`."""
+    mu_ji: float
+    r""":math:`\mu_{ji} = m_j/(m_i+m_j)`."""
+    alpha_ii: float
+    """Restitution coefficient of :math:`i`-:math:`i` collisions."""
+    alpha_jj: float
+    """Restitution coefficient of :math:`j`-:math:`j` collisions."""
+    alpha_ij: float
+    """Restitution coefficient of :math:`i`-:math:`j` collisions."""
+    theta_i: float
+    r""":math:`\theta_i = m_iv_0^2/(2T_i)`."""
+    theta_j: float
+    r""":math:`\theta_j = m_jv_0^2/(2T_j)`."""
+    c_i: float
+    """Fourth cumulant of species :math:`i` (0 for a Maxwellian)."""
+    c_j: float
+    """Fourth cumulant of species :math:`j`."""
+
+
+@jitable
+def species_pair(m, theta1, theta2, c1, c2):
+    r"""The ordered pair :math:`(1, 2)` of the mixture ``m`` at :math:`\theta_1, \theta_2, c_1, c_2`.
+
+    Parameters
+    ----------
+    m : Mixture
+        The mixture (:func:`mixture`).
+    theta1, theta2 : array_like
+        :math:`\theta_i = m_iv_0^2/(2T_i)`, dimensionless
+        (:func:`granmix.theory.hcs.theta_parameters`).
+    c1, c2 : array_like
+        Fourth cumulants, dimensionless.
+
+    Returns
+    -------
+    Pair
+        Species 1 as :math:`i`, species 2 as :math:`j`; :func:`swapped` gives :math:`(2, 1)`.
+
+    Examples
+    --------
+    >>> p = species_pair(mixture(4.0, 1.0, 0.2, 0.8, 0.9, 0.7, 3), 2.0, 3.0, 0.0, 0.0)
+    >>> p.x_i, p.alpha_ii, p.alpha_ij, swapped(p).alpha_ii, swapped(p).theta_i
+    (0.2, 0.8, 0.7, 0.9, 3.0)
+    """
+    return Pair(m.x1, m.x2, m.s11, m.s22, m.mu12, m.mu21, m.alpha11, m.alpha22, m.alpha12, theta1, theta2, c1, c2)
+
+
+@jitable
+def swapped(p):
+    r"""The pair with the roles of :math:`i` and :math:`j` exchanged.
+
+    Examples
+    --------
+    >>> p = species_pair(mixture(4.0, 1.0, 0.2, 0.8, 0.9, 0.7, 3), 2.0, 3.0, 0.1, -0.2)
+    >>> swapped(swapped(p)) == p
+    True
+    """
+    return Pair(p.x_j, p.x_i, p.s_jj, p.s_ii, p.mu_ji, p.mu_ij, p.alpha_jj, p.alpha_ii, p.alpha_ij, p.theta_j,
+                p.theta_i, p.c_j, p.c_i)

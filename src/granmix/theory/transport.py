@@ -18,22 +18,32 @@ branch-free formula (see :mod:`granmix._jit`).
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from .._jit import jitable
+from ..inputs import areal_density, sigma12, thermal_speed
 
 __all__ = [
     "pressure_diffusion_reduced",
     "thermal_diffusion_reduced",
     "mutual_diffusion_reduced",
+    "SpeciesMatrix",
+    "HeatSources",
+    "HeatSonine",
     "heat_flux_matrix",
     "heat_flux_solve",
     "heat_flux_sources",
     "heat_flux_combination",
     "shear_viscosity_reduced",
-    "thermal_conductivity",
-    "dufour_coefficient",
-    "pressure_heat_coefficient",
+    "heat_coefficient_star",
+    "shear_viscosity_star",
+    "thermal_conductivity_reduced",
+    "pressure_heat_coefficient_reduced",
+    "dufour_coefficient_reduced",
+    "CoefficientUnits",
+    "coefficient_units",
 ]
 
 
@@ -145,7 +155,42 @@ def mutual_diffusion_reduced(dx1gamma1, dzeta, zeta, nu, dp_star):
 # --- heat flux ---------------------------------------------------------------------------
 
 
-def heat_flux_matrix(nu11, nu12, nu21, nu22, zeta, dzeta):
+class SpeciesMatrix(NamedTuple):
+    r"""A 2x2 matrix over the species, e.g. the collision frequencies :math:`\nu_{ij}` or
+    :math:`\lambda_{ij}` (dimensionless)."""
+
+    m11: float
+    m12: float
+    m21: float
+    m22: float
+
+
+class HeatSources(NamedTuple):
+    """Right-hand side :math:`Y` of the heat-flux system (:func:`heat_flux_sources`)."""
+
+    y1: float
+    y2: float
+    y3: float
+    y4: float
+    y5: float
+    y6: float
+
+
+class HeatSonine(NamedTuple):
+    r"""Solution of the heat-flux system (:func:`heat_flux_solve`): the species Sonine
+    coefficients :math:`d_i'', \ell_i, \lambda_i` and the block determinants."""
+
+    d1: float
+    d2: float
+    l1: float
+    l2: float
+    lam1: float
+    lam2: float
+    delta_a: float
+    delta_b: float
+
+
+def heat_flux_matrix(nu, zeta, dzeta):
     r"""The :math:`6\times6` matrix :math:`\Lambda` of the heat-flux Sonine coefficients.
 
     Unknowns :math:`X = (d_1'', d_2'', \ell_1, \ell_2, \lambda_1, \lambda_2)`, equations
@@ -170,8 +215,10 @@ def heat_flux_matrix(nu11, nu12, nu21, nu22, zeta, dzeta):
 
     Parameters
     ----------
-    nu11, nu12, nu21, nu22 : array_like
-        Heat-flux collision frequencies, dimensionless.
+    nu : SpeciesMatrix
+        Heat-flux collision frequencies :math:`\nu_{ij}`, dimensionless
+        (:func:`~granmix.theory.collision.heat_frequency_self`,
+        :func:`~granmix.theory.collision.heat_frequency_cross`).
     zeta, dzeta : array_like
         :math:`\zeta^*` and :math:`\partial\zeta^*/\partial x_1`, dimensionless.
 
@@ -180,13 +227,17 @@ def heat_flux_matrix(nu11, nu12, nu21, nu22, zeta, dzeta):
     ndarray, shape ``(..., 6, 6)``
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eqs. (A3), (A5)–(A7).
+
     Examples
     --------
-    >>> heat_flux_matrix(1.0, 0.1, 0.2, 2.0, 0.0, 0.0)[2:4, 2:4]
+    >>> heat_flux_matrix(SpeciesMatrix(1.0, 0.1, 0.2, 2.0), 0.0, 0.0)[2:4, 2:4]
     array([[1. , 0.1],
            [0.2, 2. ]])
     """
-    args = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (nu11, nu12, nu21, nu22, zeta, dzeta)))
+    args = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (*nu, zeta, dzeta)))
     nu11, nu12, nu21, nu22, zeta, dzeta = args
     m = np.zeros(nu11.shape + (6, 6))
     for blk, shift in ((0, 1.5), (2, 2.5), (4, 1.0)):
@@ -201,7 +252,7 @@ def heat_flux_matrix(nu11, nu12, nu21, nu22, zeta, dzeta):
 
 
 @jitable
-def heat_flux_solve(nu11, nu12, nu21, nu22, zeta, dzeta, y1, y2, y3, y4, y5, y6):
+def heat_flux_solve(nu, zeta, dzeta, y):
     r"""Solve :math:`\Lambda X = Y` (see :func:`heat_flux_matrix`) by block elimination.
 
     Adding the :math:`\nabla p` and :math:`\nabla T` rows shows that
@@ -223,47 +274,54 @@ def heat_flux_solve(nu11, nu12, nu21, nu22, zeta, dzeta, y1, y2, y3, y4, y5, y6)
 
     Parameters
     ----------
-    nu11, nu12, nu21, nu22, zeta, dzeta : array_like
-        As in :func:`heat_flux_matrix`, dimensionless.
-    y1, y2, y3, y4, y5, y6 : array_like
+    nu : SpeciesMatrix
+        Heat-flux collision frequencies :math:`\nu_{ij}`, dimensionless.
+    zeta, dzeta : array_like
+        :math:`\zeta^*` and :math:`\partial\zeta^*/\partial x_1`, dimensionless.
+    y : HeatSources
         Right-hand side (:func:`heat_flux_sources`), dimensionless.
 
     Returns
     -------
-    d1, d2, l1, l2, lam1, lam2, delta_a, delta_b : ndarray
+    HeatSonine
         The Sonine coefficients and the two determinants, dimensionless.
+
+    References
+    ----------
+    GMD06 Eqs. (A5)–(A9), (A18)–(A21).
 
     Examples
     --------
-    >>> out = heat_flux_solve(1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, -1.0)
+    >>> out = heat_flux_solve(SpeciesMatrix(1.0, 0.0, 0.0, 1.0), 0.0, 0.0, HeatSources(0.0, 0.0, 0.0, 0.0, -1.0, -1.0))
     >>> [float(v) for v in out]
     [0.0, 0.0, 0.0, 0.0, -1.0, -1.0, 1.0, 1.0]
     """
-    a11 = nu11 - 1.5 * zeta
-    a22 = nu22 - 1.5 * zeta
-    b11 = nu11 - 2.0 * zeta
-    b22 = nu22 - 2.0 * zeta
+    nu12 = nu.m12
+    nu21 = nu.m21
+    a11 = nu.m11 - 1.5 * zeta
+    a22 = nu.m22 - 1.5 * zeta
+    b11 = nu.m11 - 2.0 * zeta
+    b22 = nu.m22 - 2.0 * zeta
     off = nu12 * nu21
     delta_a = a11 * a22 - off
     delta_b = b11 * b22 - off
-    r1 = y3 + y5
-    r2 = y4 + y6
+    r1 = y.y3 + y.y5
+    r2 = y.y4 + y.y6
     s1 = (b22 * r1 - nu12 * r2) / delta_b
     s2 = (b11 * r2 - nu21 * r1) / delta_b
-    r1 = y3 + zeta * s1
-    r2 = y4 + zeta * s2
+    r1 = y.y3 + zeta * s1
+    r2 = y.y4 + zeta * s2
     l1 = (a22 * r1 - nu12 * r2) / delta_a
     l2 = (a11 * r2 - nu21 * r1) / delta_a
-    r1 = y1 + dzeta * s1
-    r2 = y2 + dzeta * s2
+    r1 = y.y1 + dzeta * s1
+    r2 = y.y2 + dzeta * s2
     d1 = (a22 * r1 - nu12 * r2) / delta_a
     d2 = (a11 * r2 - nu21 * r1) / delta_a
-    return d1, d2, l1, l2, s1 - l1, s2 - l2, delta_a, delta_b
+    return HeatSonine(d1, d2, l1, l2, s1 - l1, s2 - l2, delta_a, delta_b)
 
 
 @jitable
-def heat_flux_sources(x1, gamma1, gamma2, zeta, tau12, tau21, d_star, dp_star, dpr_star,
-                      dgamma1, dgamma2, c1, c2, dx1g1sq_c1, dx2g2sq_c2):
+def heat_flux_sources(m, h, mf, tau12, tau21):
     r"""Right-hand side :math:`Y` of the heat-flux system (GMD06 Eqs. (A5)–(A9), generalized).
 
     With :math:`k_1 = \tau_{12} - \zeta^*/(x_1\gamma_1^2)` and
@@ -284,42 +342,60 @@ def heat_flux_sources(x1, gamma1, gamma2, zeta, tau12, tau21, d_star, dp_star, d
 
     Parameters
     ----------
-    x1, gamma1, gamma2, zeta, tau12, tau21, d_star, dp_star, dpr_star : array_like
-        Mole fraction, temperature ratios, :math:`\zeta^*`, coupling frequencies and the
-        reduced mass-flux coefficients, all dimensionless.
-    dgamma1, dgamma2 : array_like
-        :math:`\partial\gamma_i/\partial x_1`, dimensionless.
-    c1, c2 : array_like
-        Fourth cumulants, dimensionless.
-    dx1g1sq_c1, dx2g2sq_c2 : array_like
-        :math:`\partial(x_i\gamma_i^2c_i)/\partial x_1`, dimensionless.
+    m : Mixture
+        The mixture; uses ``x1, x2``.
+    h : HCSState
+        Temperature ratios, :math:`\zeta^*`, cumulants and their :math:`x_1`-derivatives
+        (:class:`~granmix.theory.records.HCSState`), dimensionless.
+    mf : MassFlux
+        :math:`D^*, D_p^*, D'^*` (:class:`~granmix.theory.records.MassFlux`), dimensionless.
+    tau12, tau21 : array_like
+        Heat-mass coupling frequencies (:func:`~granmix.theory.collision.heat_mass_coupling`),
+        dimensionless.
 
     Returns
     -------
-    Y1, Y2, Y3, Y4, Y5, Y6 : ndarray
+    HeatSources
         Dimensionless.
+
+    References
+    ----------
+    GMD06 Eqs. (A5)–(A9); ``docs/theory.md``, Sec. 5.
 
     Examples
     --------
     Elastic, equal species: only the temperature-gradient sources remain.
 
-    >>> heat_flux_sources(0.5, 1.0, 1.0, 0.0, 0.0, 0.0, 0.75, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    >>> from granmix.theory.parameters import mixture
+    >>> from granmix.theory.records import HCSState, MassFlux
+    >>> h = HCSState(1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    >>> tuple(heat_flux_sources(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), h, MassFlux(4 / 3, 0.75, 0.0, 0.0),
+    ...                         0.0, 0.0))
     (0.0, -0.0, 0.0, -0.0, -1.0, -1.0)
     """
-    x2 = 1.0 - x1
-    k1 = tau12 - zeta / (x1 * gamma1 * gamma1)
-    k2 = tau21 - zeta / (x2 * gamma2 * gamma2)
-    y1 = d_star * k1 - dgamma1 / (gamma1 * gamma1) - dx1g1sq_c1 / (2.0 * x1 * gamma1**3)
-    y2 = -d_star * k2 - dgamma2 / (gamma2 * gamma2) - dx2g2sq_c2 / (2.0 * x2 * gamma2**3)
-    y3 = -c1 / (2.0 * gamma1) + dp_star * k1
-    y4 = -c2 / (2.0 * gamma2) - dp_star * k2
-    y5 = -(1.0 + 0.5 * c1) / gamma1 + dpr_star * k1
-    y6 = -(1.0 + 0.5 * c2) / gamma2 - dpr_star * k2
-    return y1, y2, y3, y4, y5, y6
+    x1 = m.x1
+    x2 = m.x2
+    g1 = h.gamma1
+    g2 = h.gamma2
+    c1 = h.c1
+    c2 = h.c2
+    zeta = h.zeta
+    dx1g1sq_c1 = g1 * g1 * c1 + x1 * (2.0 * g1 * h.dgamma1 * c1 + g1 * g1 * h.dc1)  # d(x1 gamma1^2 c1)/dx1
+    dx2g2sq_c2 = -g2 * g2 * c2 + x2 * (2.0 * g2 * h.dgamma2 * c2 + g2 * g2 * h.dc2)  # d(x2 gamma2^2 c2)/dx1
+    k1 = tau12 - zeta / (x1 * g1 * g1)
+    k2 = tau21 - zeta / (x2 * g2 * g2)
+    return HeatSources(
+        mf.D_star * k1 - h.dgamma1 / (g1 * g1) - dx1g1sq_c1 / (2.0 * x1 * g1**3),
+        -mf.D_star * k2 - h.dgamma2 / (g2 * g2) - dx2g2sq_c2 / (2.0 * x2 * g2**3),
+        -c1 / (2.0 * g1) + mf.Dp_star * k1,
+        -c2 / (2.0 * g2) - mf.Dp_star * k2,
+        -(1.0 + 0.5 * c1) / g1 + mf.Dprime_star * k1,
+        -(1.0 + 0.5 * c2) / g2 - mf.Dprime_star * k2,
+    )
 
 
 @jitable
-def heat_flux_combination(x1, gamma1, gamma2, mu12, mu21, s1, s2, mass_coefficient, d):
+def heat_flux_combination(m, h, s1, s2, mass_coefficient, d):
     r"""Reduced heat-flux coefficient from the species Sonine coefficients.
 
     GMD06 Eqs. (2.12)–(2.14), with :math:`5/2 \to (d+2)/2`:
@@ -337,8 +413,10 @@ def heat_flux_combination(x1, gamma1, gamma2, mu12, mu21, s1, s2, mass_coefficie
 
     Parameters
     ----------
-    x1, gamma1, gamma2, mu12, mu21 : array_like
-        Dimensionless state quantities.
+    m : Mixture
+        The mixture; uses ``x1, x2, mu12, mu21``.
+    h : HCSState
+        The HCS; uses ``gamma1, gamma2``.
     s1, s2 : array_like
         Species Sonine coefficients, dimensionless.
     mass_coefficient : array_like
@@ -351,14 +429,22 @@ def heat_flux_combination(x1, gamma1, gamma2, mu12, mu21, s1, s2, mass_coefficie
     ndarray
         Dimensionless.
 
+    References
+    ----------
+    GMD06 Eqs. (2.12)–(2.14).
+
     Examples
     --------
-    >>> heat_flux_combination(0.5, 1.0, 1.0, 0.5, 0.5, -1.0, -1.0, 0.0, 3)
+    >>> from granmix.theory.parameters import mixture
+    >>> from granmix.theory.records import HCSState
+    >>> h = HCSState(1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    >>> heat_flux_combination(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), h, -1.0, -1.0, 0.0, 3)
     5.0
     """
-    x2 = 1.0 - x1
+    g1 = h.gamma1
+    g2 = h.gamma2
     return -0.5 * (d + 2.0) * (
-        x1 * gamma1**3 / mu12 * s1 + x2 * gamma2**3 / mu21 * s2 - (gamma1 / mu12 - gamma2 / mu21) * mass_coefficient
+        m.x1 * g1**3 / m.mu12 * s1 + m.x2 * g2**3 / m.mu21 * s2 - (g1 / m.mu12 - g2 / m.mu21) * mass_coefficient
     )
 
 
@@ -366,7 +452,7 @@ def heat_flux_combination(x1, gamma1, gamma2, mu12, mu21, s1, s2, mass_coefficie
 
 
 @jitable
-def shear_viscosity_reduced(x1, gamma1, gamma2, zeta, lam11, lam12, lam21, lam22):
+def shear_viscosity_reduced(m, h, lam):
     r"""Reduced shear viscosity :math:`\eta\nu_0/(nT)` (GMD06 Eqs. (A22.1)–(A24)).
 
     .. math::
@@ -380,10 +466,65 @@ def shear_viscosity_reduced(x1, gamma1, gamma2, zeta, lam11, lam12, lam21, lam22
 
     Parameters
     ----------
-    x1, gamma1, gamma2, zeta : array_like
+    m : Mixture
+        The mixture; uses ``x1, x2``.
+    h : HCSState
+        The HCS; uses ``gamma1, gamma2, zeta``.
+    lam : SpeciesMatrix
+        Viscosity collision frequencies :math:`\lambda_{ij}`, dimensionless.
+
+    Returns
+    -------
+    ndarray
         Dimensionless.
-    lam11, lam12, lam21, lam22 : array_like
-        Viscosity collision frequencies, dimensionless.
+
+    References
+    ----------
+    GMD06 Eqs. (A22.1)–(A24).
+
+    Examples
+    --------
+    Elastic hard spheres, :math:`\lambda_{11}+\lambda_{12} = 8/5`: :math:`5/8`.
+
+    >>> from granmix.theory.parameters import mixture
+    >>> from granmix.theory.records import HCSState
+    >>> h = HCSState(1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    >>> shear_viscosity_reduced(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), h,
+    ...                         SpeciesMatrix(28 / 15, -4 / 15, -4 / 15, 28 / 15))
+    0.625
+    """
+    g1 = h.gamma1
+    g2 = h.gamma2
+    zeta = h.zeta
+    lam11 = lam.m11
+    lam22 = lam.m22
+    den = g1 * g2 * (zeta * zeta - 2.0 * zeta * (lam11 + lam22) + 4.0 * (lam11 * lam22 - lam.m12 * lam.m21))
+    eta1 = (2.0 * g2 * (2.0 * lam22 - zeta) - 4.0 * g1 * lam.m12) / den
+    eta2 = (2.0 * g1 * (2.0 * lam11 - zeta) - 4.0 * g2 * lam.m21) / den
+    return m.x1 * g1 * g1 * eta1 + m.x2 * g2 * g2 * eta2
+
+
+# --- derived coefficients, in reduced form (no units involved) ----------------------------
+
+
+@jitable
+def heat_coefficient_star(mu12, mu21, K):
+    r"""Reduced heat-flux coefficient of the stability analysis (GMD06 Eq. (5.12)).
+
+    .. math::
+
+        D''^* = \frac{\nu_0 T D''}{n v_0^2},\quad L^* = \frac{\nu_0 L}{v_0^2},\quad
+        \lambda^* = \frac{\nu_0\lambda}{n v_0^2}\quad = \frac{\mu_{12}\mu_{21}}{2}K
+
+    with :math:`K` the matching bracket of (2.12)–(2.14) (:func:`heat_flux_combination`),
+    since :math:`T/((m_1+m_2)v_0^2) = \mu_{12}\mu_{21}/2`.
+
+    Parameters
+    ----------
+    mu12, mu21 : array_like
+        Mass fractions, dimensionless.
+    K : array_like
+        :math:`D''_k`, :math:`L_k` or :math:`\lambda_k`, dimensionless.
 
     Returns
     -------
@@ -392,68 +533,128 @@ def shear_viscosity_reduced(x1, gamma1, gamma2, zeta, lam11, lam12, lam21, lam22
 
     Examples
     --------
-    Elastic hard spheres, :math:`\lambda_{11}+\lambda_{12} = 8/5`: :math:`5/8`.
-
-    >>> shear_viscosity_reduced(0.5, 1.0, 1.0, 0.0, 28 / 15, -4 / 15, -4 / 15, 28 / 15)
-    0.625
+    >>> heat_coefficient_star(0.5, 0.5, 8.0)
+    1.0
     """
-    x2 = 1.0 - x1
-    den = gamma1 * gamma2 * (zeta * zeta - 2.0 * zeta * (lam11 + lam22) + 4.0 * (lam11 * lam22 - lam12 * lam21))
-    eta1 = (2.0 * gamma2 * (2.0 * lam22 - zeta) - 4.0 * gamma1 * lam12) / den
-    eta2 = (2.0 * gamma1 * (2.0 * lam11 - zeta) - 4.0 * gamma2 * lam21) / den
-    return x1 * gamma1 * gamma1 * eta1 + x2 * gamma2 * gamma2 * eta2
-
-
-# --- heat flow J_q = q - (d+2)/2 T sum_i j_i/m_i --------------------------------------------
+    return 0.5 * mu12 * mu21 * K
 
 
 @jitable
-def thermal_conductivity(lam, dpp, dprime, diff, rho, T, m1, m2, p):
-    r"""Thermal conductivity :math:`\kappa` (GMD06 Eq. (2.18)).
+def shear_viscosity_star(mass_ratio, x1, eta_k):
+    r"""Reduced shear viscosity of the stability analysis, :math:`\eta^* = \nu_0\eta/(\rho v_0^2)`
+    (GMD06 Eq. (5.11)).
+
+    .. math::
+
+        \eta^* = \frac{\mu_{12}}{2(x_1\mu + x_2)}\,\eta_k,\qquad \eta_k = \frac{\eta\nu_0}{nT}
+
+    since :math:`nT/(\rho v_0^2) = m_1m_2/(2\bar m(m_1+m_2))`, :math:`\bar m = \rho/n`.
+
+    Parameters
+    ----------
+    mass_ratio, x1 : array_like
+        :math:`m_1/m_2` and the mole fraction, dimensionless.
+    eta_k : array_like
+        :math:`\eta\nu_0/(nT)` (:func:`shear_viscosity_reduced`), dimensionless.
+
+    Returns
+    -------
+    ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> shear_viscosity_star(1.0, 0.5, 0.625)   # elastic equal spheres: 5/32
+    0.15625
+    """
+    return eta_k * mass_ratio / (2.0 * (1.0 + mass_ratio) * (x1 * mass_ratio + 1.0 - x1))
+
+
+@jitable
+def thermal_conductivity_reduced(lambda_k, Dpp_k, Dprime_star, D_star):
+    r"""Thermal conductivity in the units of :math:`\lambda` (GMD06 Eq. (2.18), reduced).
 
     .. math::
 
         \kappa = \lambda - \frac{\rho^2T^2}{m_1m_2p}\frac{D''D'}{D}
+        \quad\Longleftrightarrow\quad
+        \kappa_k = \lambda_k - \frac{D''_k D'^*}{D^*},\qquad
+        \kappa = \frac{nT}{(m_1+m_2)\nu_0}\kappa_k .
 
     The coefficient of :math:`-\nabla T` in the heat flow :math:`\mathbf{J}_q` at zero
     diffusion flux.
 
     Parameters
     ----------
-    lam, dpp, dprime, diff : array_like
-        Dimensional :math:`\lambda`, :math:`D''`, :math:`D'`, :math:`D`.
-    rho, T, m1, m2, p : array_like
-        Mass density, temperature, masses, pressure (consistent units, :math:`k_B = 1`).
+    lambda_k, Dpp_k : array_like
+        Brackets of GMD06 (2.14), (2.12), dimensionless.
+    Dprime_star, D_star : array_like
+        :math:`D'^*`, :math:`D^*` (2.8), dimensionless.
 
     Returns
     -------
     ndarray
-        :math:`\kappa`, units of :math:`\lambda`.
+        Dimensionless.
 
     Examples
     --------
-    >>> thermal_conductivity(2.0, 1.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0)
-    2.0
+    >>> thermal_conductivity_reduced(2.0, 1.0, 0.5, 0.25)
+    0.0
     """
-    return lam - rho * rho * T * T / (m1 * m2 * p) * dpp * dprime / diff
+    return lambda_k - Dpp_k * Dprime_star / D_star
 
 
 @jitable
-def dufour_coefficient(dpp, diff, n, rho, T, m1, m2, d):
+def pressure_heat_coefficient_reduced(L_k, Dpp_k, Dp_star, D_star):
+    r"""Coefficient :math:`L_p` of :math:`-\nabla p` in the heat flow, in the units of :math:`L`
+    (GMD06 Eq. (2.20), reduced).
+
+    .. math::
+
+        L_p = L - \frac{\rho^2T}{n^2m_1m_2}\frac{D''D_p}{D}
+        \quad\Longleftrightarrow\quad
+        L_{p,k} = L_k - \frac{D''_k D_p^*}{D^*},\qquad L_p = \frac{T}{(m_1+m_2)\nu_0}L_{p,k};
+
+    :math:`L_p^*` of GMD06 Fig. 6 is :math:`-\frac{2}{d+2}L_{p,k}` (erratum E4).  Zero for
+    elastic collisions.
+
+    Parameters
+    ----------
+    L_k, Dpp_k : array_like
+        Brackets of GMD06 (2.13), (2.12), dimensionless.
+    Dp_star, D_star : array_like
+        :math:`D_p^*`, :math:`D^*`, dimensionless.
+
+    Returns
+    -------
+    ndarray
+        Dimensionless.
+
+    Examples
+    --------
+    >>> pressure_heat_coefficient_reduced(1.0, 2.0, 0.25, 1.0)
+    0.5
+    """
+    return L_k - Dpp_k * Dp_star / D_star
+
+
+@jitable
+def dufour_coefficient_reduced(mass_ratio, x1, Dpp_k, D_star, d):
     r"""Dufour coefficient (thermal-diffusion factor) :math:`\kappa_T` (GMD06 Eq. (2.19)).
 
     .. math::
 
         \kappa_T = T\frac{D''}{D} - \frac{d+2}{2}\frac{n}{\rho}(m_2 - m_1)
+        = \frac{\mu_{12}}{x_1\mu + x_2}\frac{D''_k}{D^*} - \frac{d+2}{2}\frac{1-\mu}{x_1\mu + x_2}
 
     Dimensionless; antisymmetric under :math:`1\leftrightarrow2`.
 
     Parameters
     ----------
-    dpp, diff : array_like
-        Dimensional :math:`D''` and :math:`D`.
-    n, rho, T, m1, m2 : array_like
-        Number density, mass density, temperature, masses.
+    mass_ratio, x1 : array_like
+        :math:`m_1/m_2` and the mole fraction, dimensionless.
+    Dpp_k, D_star : array_like
+        Bracket of (2.12) and :math:`D^*`, dimensionless.
     d : int or float
         Spatial dimension.
 
@@ -464,37 +665,100 @@ def dufour_coefficient(dpp, diff, n, rho, T, m1, m2, d):
 
     Examples
     --------
-    >>> dufour_coefficient(0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 3)
+    >>> dufour_coefficient_reduced(1.0, 0.5, 0.0, 1.0, 3)
     0.0
     """
-    return T * dpp / diff - 0.5 * (d + 2.0) * n / rho * (m2 - m1)
+    mbar = x1 * mass_ratio + 1.0 - x1
+    return (mass_ratio / (1.0 + mass_ratio) * Dpp_k / D_star - 0.5 * (d + 2.0) * (1.0 - mass_ratio)) / mbar
+
+
+# --- units of the dimensional coefficients -------------------------------------------------
+
+
+class CoefficientUnits(NamedTuple):
+    r"""The factor that makes each reduced coefficient dimensional (GMD06 (2.8), (2.12)–(2.14), (A22)).
+
+    ``D`` multiplies :math:`D^*`, ``Dp`` :math:`D_p^*` and :math:`D'^*`, ``Dpp``
+    :math:`D''_k`, ``L`` :math:`L_k` and :math:`L_{p,k}`, ``lam`` :math:`\lambda_k`,
+    :math:`\kappa_k` and :math:`(\kappa+nL_p)_k`, ``eta`` :math:`\eta_k`.
+    """
+
+    D: float
+    Dp: float
+    Dpp: float
+    L: float
+    lam: float
+    eta: float
 
 
 @jitable
-def pressure_heat_coefficient(L, dpp, dp, diff, rho, T, n, m1, m2):
-    r"""Coefficient :math:`L_p` of :math:`-\nabla p` in the heat flow (GMD06 Eq. (2.20)).
+def _per_cross_section(x, sigma, d):
+    # x / sigma^(d-1), by repeated division (finite whenever the result is)
+    if d == 3:
+        return x / sigma / sigma
+    if d == 2:
+        return x / sigma
+    return x / sigma ** (d - 1.0)
+
+
+@jitable
+def coefficient_units(m, u, d):
+    r"""Units of the reduced coefficients in the unit system of :math:`m_2, \sigma_2, n, T`.
 
     .. math::
 
-        L_p = L - \frac{\rho^2T}{n^2m_1m_2}\frac{D''D_p}{D}
+        [D] = \frac{\rho T}{m_1m_2\nu_0},\ [D_p] = [D'] = \frac{nT}{\rho\nu_0},\
+        [D''] = \frac{n}{(m_1+m_2)\nu_0},\ [L] = \frac{T}{(m_1+m_2)\nu_0},\
+        [\lambda] = \frac{nT}{(m_1+m_2)\nu_0},\ [\eta] = \frac{nT}{\nu_0}
 
-    Zero for elastic collisions; new for granular mixtures.
+    (GMD06 (2.8), (2.12)–(2.14), (A22)), with :math:`\nu_0 = \sqrt\pi\, n\sigma_{12}^{d-1}v_0`.
+    The powers of :math:`n` cancel analytically and are cancelled here, so that each factor
+    is finite whenever it is representable (e.g. :math:`n = 10^{300}`,
+    :math:`\sigma_2 = 10^{-150}`).
 
     Parameters
     ----------
-    L, dpp, dp, diff : array_like
-        Dimensional :math:`L`, :math:`D''`, :math:`D_p`, :math:`D`.
-    rho, T, n, m1, m2 : array_like
-        Mass density, temperature, number density, masses.
+    m : Mixture
+        The mixture; uses ``mass_ratio, size_ratio, x1``.
+    u : Units
+        Mass and diameter of species 2, number density, temperature (:math:`k_B = 1`)
+        (:class:`granmix.inputs.Units`).
+    d : int or float
+        Spatial dimension.
 
     Returns
     -------
-    ndarray
-        Units of :math:`L`.
+    CoefficientUnits
+
+    References
+    ----------
+    GMD06 Eqs. (2.8), (2.12)–(2.14), (A22).
 
     Examples
     --------
-    >>> pressure_heat_coefficient(1.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0)
-    1.0
+    >>> from granmix.inputs import Units
+    >>> from granmix.theory.parameters import mixture
+    >>> f = coefficient_units(mixture(1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 3), Units(1.0, 1.0, 1.0, 1.0), 3)
+    >>> bool(abs(f.eta - 1 / (2 * np.sqrt(np.pi))) < 1e-15)   # nT/nu0, nu0 = 2 sqrt(pi)
+    True
     """
-    return L - rho * rho * T / (n * n * m1 * m2) * dpp * dp / diff
+    mass_ratio = m.mass_ratio
+    x1 = m.x1
+    m2 = u.m2
+    n = u.n
+    T = u.T
+    v0 = thermal_speed(mass_ratio, m2, T)
+    sig = sigma12(m.size_ratio, u.sigma2)
+    # w = T/(sqrt(pi) v0) = n T sigma12^(d-1)/nu0, written without T/v0 (finite whenever w is)
+    w = np.sqrt(T) * np.sqrt(m2) / (1.7724538509055159 * np.sqrt(2.0 * (1.0 + mass_ratio) / mass_ratio))
+    mbar = (x1 * mass_ratio + 1.0 - x1) * m2
+    msum = (1.0 + mass_ratio) * m2
+    area = areal_density(n, sig, d)
+    return CoefficientUnits(
+        _per_cross_section(w * (x1 * mass_ratio + 1.0 - x1) / (mass_ratio * m2), sig, d),
+        w / mbar / area,
+        _per_cross_section(1.0 / (msum * 1.7724538509055159 * v0), sig, d),
+        w / msum / area,
+        _per_cross_section(w / msum, sig, d),
+        _per_cross_section(w, sig, d),
+    )
