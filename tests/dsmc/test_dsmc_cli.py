@@ -5,7 +5,7 @@ import json
 import pytest
 from typer.testing import CliRunner
 
-from granmix.dsmc.cli import app, run_validation
+from granmix.dsmc.cli import THEORY_COLUMNS, app, run_validation, theory_columns, validate_command
 
 runner = CliRunner()
 SMALL = ["--particles", "400", "--runs", "1", "--transient", "1", "--duration", "4",
@@ -95,12 +95,56 @@ def test_validation_campaign_with_transport(tmp_path):
     assert "Tracer D" in text and "All Navier-Stokes coefficients" in text
     ce = res["ce_transport"][0]
     assert ce["D"] > 0 and ce["eta"] > 0 and ce["lambda"] > 0 and ce["D_err"] > 0
-    assert set(ce["theory"]) == {"GMD06", "GMD06 Maxwellian ref."}
-    assert ce["theory"]["GMD06"]["D"] > 0
+    assert set(ce["theory"]) == {n for n, _ in THEORY_COLUMNS}
+    assert ce["theory"]["GMD06 (K=1)"]["D"] > 0
     assert (tmp_path / "ce_transport.png").exists()
     # the HCS table has a3 and the theory columns
     h = res["hcs"][0]
-    assert "a3_1" in h and h["theory"]["GMD06"]["gamma"] == pytest.approx(1.0)
+    assert "a3_1" in h and h["theory"]["GMD06 (K=1)"]["gamma"] == pytest.approx(1.0)
+
+
+def test_validation_theory_columns_are_granmix_evaluate(tmp_path):
+    """Every theory number of the validation table is granmix.evaluate's with the column's
+    arguments (presentation computes no physics): GMD06, Sonine N, K = 0, K = highest with
+    the full and the linear closure, N and K together."""
+    import granmix
+
+    cols = theory_columns(sonine_order=3, hcs_order=2)
+    assert [kw for _, kw in cols] == [
+        {}, {"sonine_order": 3}, {"hcs_order": 0}, {"hcs_order": 2, "hcs_closure": "full"},
+        {"hcs_order": 2, "hcs_closure": "linear"},
+        {"sonine_order": 3, "hcs_order": 2, "hcs_closure": "full"}]
+    res = run_validation(tmp_path, [2.0], [0.7], particles=400, runs=1, transport=False,
+                         ce=False, workers=1, hcs_duration=4.0, show_progress=False,
+                         columns=cols)
+    row = res["hcs"][0]
+    assert res["theory_columns"] == [n for n, _ in cols]
+    for name, kw in cols:
+        th = granmix.evaluate(mass_ratio=2.0, size_ratio=1.0, x1=0.2, alpha=0.7, **kw)
+        for q in ("gamma", "c1", "c2", "a3_1", "a3_2", "zeta_star", "D", "lambda"):
+            assert row["theory"][name][q] == float(th[q]), (name, q)
+    # the higher HCS orders differ from K = 1 (a3 = 0 there)
+    assert row["theory"]["GMD06 (K=1)"]["a3_1"] == 0.0 != row["theory"]["K=2 full"]["a3_1"]
+    text = (tmp_path / "summary.md").read_text()
+    assert "### a3_1" in text and "K=2 linear" in text
+
+
+@pytest.mark.parametrize("args,name", [
+    (["--sonine-order", "0"], "--sonine-order"),
+    (["--sonine-order", "41"], "--sonine-order"),
+    (["--hcs-order", "1"], "--hcs-order"),
+    (["--hcs-order", "5"], "--hcs-order"),
+])
+def test_validate_bad_orders_exit_code_2(args, name, tmp_path):
+    import typer
+
+    vapp = typer.Typer()
+    vapp.command("validate")(validate_command)
+    vapp.command("noop")(lambda: None)
+    res = runner.invoke(vapp, ["validate", "--out", str(tmp_path), *args, "--quiet"])
+    assert res.exit_code == 2
+    err = _stderr(res).strip()
+    assert len(err.splitlines()) == 1 and name in err and "Traceback" not in res.output
 
 
 def test_transport_json_output():

@@ -24,14 +24,36 @@ app = typer.Typer(add_completion=False, no_args_is_help=True,
                        "equation of a binary granular mixture.")
 
 ALPHAS = (0.5, 0.7, 0.9, 1.0)
-#: theory columns of the DSMC tables: (column name, extra keyword arguments of
-#: granmix.evaluate).  A column whose arguments the installed theory does not accept
-#: shows "n/a".  Adding the high-order theory is one entry, e.g.
-#: ("Sonine N=4, HCS K=2", {"sonine_order": 4, "hcs_order": 2}).
-THEORY_COLUMNS = [
-    ("GMD06", {"cumulants": True}),
-    ("GMD06 Maxwellian ref.", {"cumulants": False}),
-]
+#: Sonine order of the high-order theory column (at alpha = 0.5 the inelastic Sonine series
+#: is asymptotic: it oscillates beyond N of about 8, so do not go higher there)
+SONINE_ORDER_DEFAULT = 6
+#: HCS order of the highest-HCS columns (granmix.models.HCS_ORDER_MAX)
+HCS_ORDER_DEFAULT = 4
+
+
+def theory_columns(sonine_order: int = SONINE_ORDER_DEFAULT, hcs_order: int = HCS_ORDER_DEFAULT
+                   ) -> list[tuple[str, dict]]:
+    """The theory columns of the DSMC tables: (column name, keyword arguments of
+    :func:`granmix.evaluate`).  Every theory number is granmix.evaluate's.
+
+    GMD06 (the default model: first/second Sonine fluxes on the linear first-Sonine HCS,
+    i.e. HCS order K = 1), the Sonine-``sonine_order`` fluxes (on the K = 1 HCS), the
+    Maxwellian HCS (K = 0), HCS order ``hcs_order`` with the "full" and the "linear"
+    closure (GMD06 fluxes), and both high orders together.
+    """
+    n, k = int(sonine_order), int(hcs_order)
+    return [
+        ("GMD06 (K=1)", {}),
+        (f"Sonine N={n}", {"sonine_order": n}),
+        ("K=0", {"hcs_order": 0}),
+        (f"K={k} full", {"hcs_order": k, "hcs_closure": "full"}),
+        (f"K={k} linear", {"hcs_order": k, "hcs_closure": "linear"}),
+        (f"N={n}, K={k} full", {"sonine_order": n, "hcs_order": k, "hcs_closure": "full"}),
+    ]
+
+
+#: the default theory columns (``granmix validate`` takes --sonine-order, --hcs-order)
+THEORY_COLUMNS = theory_columns()
 #: mole fraction passed to the theory for the tracer limit x1 -> 0
 TRACER_X1 = 1e-6
 
@@ -339,6 +361,10 @@ def validate_command(
     transport: Annotated[bool, typer.Option("--transport/--no-transport", help="measure tracer D and eta")] = True,
     ce: Annotated[bool, typer.Option("--ce/--no-ce", help="all Navier-Stokes coefficients (measure_transport)")] = True,
     ce_cycles: Annotated[int, typer.Option("--ce-cycles", help="cycles per run of measure_transport")] = 2,
+    sonine_order: Annotated[int, typer.Option("--sonine-order", help="Sonine order N of the high-order "
+                                              "theory column (<= 8 at alpha = 0.5)")] = SONINE_ORDER_DEFAULT,
+    hcs_order: Annotated[int, typer.Option("--hcs-order", help="HCS order K of the highest-HCS "
+                                           "theory columns (2..4)")] = HCS_ORDER_DEFAULT,
     workers: Annotated[Optional[int], typer.Option("--workers", help="worker processes")] = None,
     quiet: Annotated[bool, typer.Option("--quiet", help="no progress bar on stderr")] = False,
 ):
@@ -356,6 +382,14 @@ def validate_command(
         check_int("runs", runs, 1)
         check_int("seed", seed, 0)
         check_int("ce_cycles", ce_cycles, 1)
+        from ..models import HCS_ORDER_MAX, SONINE_ORDER_MAX
+
+        if isinstance(sonine_order, bool) or not 1 <= sonine_order <= SONINE_ORDER_MAX:
+            raise ValueError(f"invalid --sonine-order={sonine_order!r}: must be an integer in "
+                             f"[1, {SONINE_ORDER_MAX}]")
+        if isinstance(hcs_order, bool) or not 2 <= hcs_order <= HCS_ORDER_MAX:
+            raise ValueError(f"invalid --hcs-order={hcs_order!r}: must be an integer in "
+                             f"[2, {HCS_ORDER_MAX}]")
         if ce and runs * ce_cycles < 2:
             raise ValueError("runs * ce_cycles must be >= 2 for the error estimate")
         if workers is not None:
@@ -364,7 +398,8 @@ def validate_command(
         _fail(str(exc))
     run_validation(out, mrs, als, x1=x1, size_ratio=size_ratio, dimension=dimension,
                    particles=particles, runs=runs, seed=seed, transport=transport,
-                   workers=workers, ce=ce, ce_cycles=ce_cycles, show_progress=not quiet)
+                   workers=workers, ce=ce, ce_cycles=ce_cycles, show_progress=not quiet,
+                   columns=theory_columns(sonine_order, hcs_order))
 
 
 def _split(txt: str, name: str) -> list[str]:
@@ -379,10 +414,11 @@ def _split(txt: str, name: str) -> list[str]:
     return vals
 
 
-def _theory_columns(**kw) -> dict:
-    """{column name: granmix.evaluate output (dict) or None} for THEORY_COLUMNS."""
+def _theory_columns(columns=None, **kw) -> dict:
+    """{column name: granmix.evaluate output (dict) or None} for ``columns`` (default
+    :data:`THEORY_COLUMNS`)."""
     out = {}
-    for name, extra in THEORY_COLUMNS:
+    for name, extra in (THEORY_COLUMNS if columns is None else columns):
         th = _theory(**kw, **extra)
         out[name] = th if isinstance(th, dict) and "error" not in th else None
     return out
@@ -392,13 +428,14 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                    particles=10000, runs=2, seed=0, transport=True, workers=None,
                    executor=None, hcs_duration=60.0, diffusion_segments=8,
                    viscosity_relaxations=60, ce=True, ce_cycles=2, ce_kwargs=None,
-                   show_progress=True) -> dict:
+                   show_progress=True, columns=None) -> dict:
     """Run the campaign, write ``results.json``, ``summary.md`` and figures to ``out``.
 
-    Theory columns: :data:`THEORY_COLUMNS` (granmix.evaluate with each entry's keyword
-    arguments).  With ``ce`` every Navier-Stokes coefficient is measured at the
-    campaign's x1 by :func:`granmix.dsmc.measure_transport` (``ce_cycles`` cycles per
-    run, further arguments in ``ce_kwargs``)."""
+    Theory columns: ``columns`` (default :data:`THEORY_COLUMNS`, see :func:`theory_columns`;
+    granmix.evaluate with each entry's keyword arguments).  With ``ce`` every
+    Navier-Stokes coefficient is measured at the campaign's x1 by
+    :func:`granmix.dsmc.measure_transport` (``ce_cycles`` cycles per run, further arguments
+    in ``ce_kwargs``)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -424,7 +461,8 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
     theory_ok = _theory(mass_ratio=1.0, size_ratio=1.0, x1=0.5, alpha11=0.9, alpha22=0.9,
                         alpha12=0.9, dimension=dimension, cumulants=True)
     theory_ok = theory_ok is not None and "error" not in theory_ok
-    cols = [n for n, _ in THEORY_COLUMNS]
+    columns = THEORY_COLUMNS if columns is None else list(columns)
+    cols = [n for n, _ in columns]
     k = 0
     dist_ds = None
     ce_rows = []
@@ -444,7 +482,7 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                     row[q] = float(ds[q])
                     row[q + "_err"] = float(ds[q + "_err"])
                 row["theory"] = _jsonable(_theory_columns(
-                    mass_ratio=mr, size_ratio=size_ratio, x1=x1, alpha11=a, alpha22=a,
+                    columns, mass_ratio=mr, size_ratio=size_ratio, x1=x1, alpha11=a, alpha22=a,
                     alpha12=a, dimension=dimension))
                 hcs_rows.append(row)
                 tick()
@@ -480,12 +518,15 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                            "zeta_star": float(dv.zeta_star),
                            "zeta_star_err": float(dv.zeta_star_err)}
                     # tracer limit of the mutual diffusion coefficient (n = 1)
-                    thD = _theory_columns(mass_ratio=mr, size_ratio=size_ratio, x1=TRACER_X1,
+                    thD = _theory_columns(columns, mass_ratio=mr, size_ratio=size_ratio, x1=TRACER_X1,
                                           alpha11=a, alpha22=a, alpha12=a, dimension=dimension)
-                    thE = _theory_columns(mass_ratio=mr, size_ratio=size_ratio, x1=x1,
+                    thE = _theory_columns(columns, mass_ratio=mr, size_ratio=size_ratio, x1=x1,
                                           alpha11=a, alpha22=a, alpha12=a, dimension=dimension)
                     row["theory_D"] = {c: (thD[c] or {}).get("D") for c in cols}
                     row["theory_eta"] = {c: (thE[c] or {}).get("eta") for c in cols}
+                    row["theory_gamma_tracer"] = {c: (thD[c] or {}).get("gamma") for c in cols}
+                    row["theory_status_D"] = {c: (thD[c] or {}).get("status_text") for c in cols}
+                    row["theory_status_eta"] = {c: (thE[c] or {}).get("status_text") for c in cols}
                     tr_rows.append(_jsonable(row))
         if ce:
             for mr in mass_ratios:
@@ -502,24 +543,26 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                         row[q] = float(dc[q])
                         row[q + "_err"] = float(dc[q + "_err"])
                     row["cpu_time_s"] = float(dc.attrs["cpu_time_s"])
-                    th = _theory_columns(mass_ratio=mr, size_ratio=size_ratio, x1=x1,
+                    th = _theory_columns(columns, mass_ratio=mr, size_ratio=size_ratio, x1=x1,
                                          alpha11=a, alpha22=a, alpha12=a, dimension=dimension)
-                    row["theory"] = {c: ({q: (th[c] or {}).get(q) for q in TRANSPORT_NAMES}
+                    row["theory"] = {c: ({q: (th[c] or {}).get(q)
+                                          for q in (*TRANSPORT_NAMES, "status_text")}
                                          if th[c] else None) for c in cols}
                     ce_rows.append(_jsonable(row))
     wall = time.perf_counter() - t0
     results = {"hcs": hcs_rows, "transport": tr_rows, "ce_transport": ce_rows,
                "theory_available": theory_ok, "theory_columns": cols,
+               "theory_column_arguments": {n: kw for n, kw in columns},
                "dimension": dimension, "particles": particles, "runs": runs, "seed": seed,
                "wall_time_s": wall}
     (out / "results.json").write_text(json.dumps(_jsonable(results), indent=2))
-    _plot_hcs(plt, out, hcs_rows, mass_ratios)
+    _plot_hcs(plt, out, hcs_rows, mass_ratios, cols)
     if dist_ds is not None:
         _plot_distribution(plt, out, dist_ds)
     if tr_rows:
-        _plot_transport(plt, out, tr_rows, dimension)
+        _plot_transport(plt, out, tr_rows, dimension, cols)
     if ce_rows:
-        _plot_ce(plt, out, ce_rows)
+        _plot_ce(plt, out, ce_rows, cols)
     _write_summary(out, results)
     typer.echo(f"validation written to {out} ({wall:.0f} s; theory "
                f"{'available' if theory_ok else 'NOT available (granmix.evaluate missing)'})")
@@ -536,14 +579,19 @@ def _th(row, col, q, key="theory"):
     return None
 
 
-_STYLES = ("-", ":", "--", "-.")
+_STYLES = ("-", ":", "--", "-.", (0, (5, 1)), (0, (1, 3)))
 
 
-def _plot_hcs(plt, out, rows, mass_ratios):
+def _hcs_plot_columns(cols):
+    """The columns that differ in the HCS (the flux Sonine order does not change it)."""
+    return [c for c in cols if not c.startswith("Sonine") and not c.startswith("N=")]
+
+
+def _plot_hcs(plt, out, rows, mass_ratios, cols):
     qs = ("gamma", "c1", "c2", "a3_1", "a3_2", "zeta_star")
     fig, axes = plt.subplots(2, 3, figsize=(14, 8))
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    cols = [n for n, _ in THEORY_COLUMNS]
+    cols = _hcs_plot_columns(cols)
     for ci, mr in enumerate(mass_ratios):
         rr = sorted([r for r in rows if r["mass_ratio"] == mr], key=lambda r: r["alpha"])
         al = [r["alpha"] for r in rr]
@@ -554,7 +602,7 @@ def _plot_hcs(plt, out, rows, mass_ratios):
             for c, ls in zip(cols, _STYLES):
                 ys = [_th(r, c, q) for r in rr]
                 if all(y is not None for y in ys):
-                    ax.plot(al, ys, ls, color=col, label=(c if ci == 0 else None))
+                    ax.plot(al, ys, linestyle=ls, color=col, label=(c if ci == 0 else None))
     for ax, q in zip(axes.ravel(), ("gamma = T1/T2", "c1 = 2 a2,1", "c2 = 2 a2,2", "a3_1",
                                     "a3_2", "zeta*")):
         ax.set_xlabel("alpha")
@@ -586,12 +634,11 @@ def _plot_distribution(plt, out, ds):
     plt.close(fig)
 
 
-def _plot_transport(plt, out, rows, d):
+def _plot_transport(plt, out, rows, d, cols):
     from .reference import eta_elastic_hard_spheres, self_diffusion_elastic_hard_spheres
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    cols = [n for n, _ in THEORY_COLUMNS]
     mrs = sorted({r["mass_ratio"] for r in rows})
     for ci, mr in enumerate(mrs):
         col = colors[ci % len(colors)]
@@ -603,7 +650,7 @@ def _plot_transport(plt, out, rows, d):
             for c, ls in zip(cols, _STYLES):
                 ys = [(r.get(f"theory_{q}") or {}).get(c) for r in rr]
                 if all(y is not None for y in ys):
-                    ax.plot(al, ys, ls, color=col, label=(c if ci == 0 else None))
+                    ax.plot(al, ys, linestyle=ls, color=col, label=(c if ci == 0 else None))
     if d == 3:
         axes[0].plot([1.0], [self_diffusion_elastic_hard_spheres()], "k*", ms=10,
                      label="elastic exact, m1=m2")
@@ -621,11 +668,10 @@ def _plot_transport(plt, out, rows, d):
     plt.close(fig)
 
 
-def _plot_ce(plt, out, rows):
+def _plot_ce(plt, out, rows, cols):
     names = ("D", "Dp", "Dprime", "Dpp", "L", "lambda", "eta", "kappa", "L_p")
     fig, axes = plt.subplots(3, 3, figsize=(13, 11))
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    cols = [n for n, _ in THEORY_COLUMNS]
     mrs = sorted({r["mass_ratio"] for r in rows})
     for ax, q in zip(axes.ravel(), names):
         for ci, mr in enumerate(mrs):
@@ -637,7 +683,7 @@ def _plot_ce(plt, out, rows):
             for c, ls in zip(cols, _STYLES):
                 ys = [_th(r, c, q) for r in rr]
                 if all(y is not None for y in ys):
-                    ax.plot(al, ys, ls, color=col, label=(c if ci == 0 else None))
+                    ax.plot(al, ys, linestyle=ls, color=col, label=(c if ci == 0 else None))
         ax.set_title(q, fontsize=9)
         ax.set_xlabel("alpha")
     axes[0, 0].legend(fontsize=6)
@@ -654,48 +700,64 @@ def _fmt(v, e=None):
     return f"{v:.4f} ± {e:.4f}"
 
 
+def _flag(row, col, key="theory", status_key=None):
+    """The mark " (!)" when the theory point carries a status flag (granmix.evaluate
+    status_text), else the empty string."""
+    if status_key is not None:
+        st = (row.get(status_key) or {}).get(col)
+    else:
+        st = ((row.get(key) or {}).get(col) or {}).get("status_text")
+    return "" if st in (None, "ok") else " (!)"
+
+
 def _write_summary(out, res):
     cols = res.get("theory_columns") or [n for n, _ in THEORY_COLUMNS]
+    args = res.get("theory_column_arguments") or {}
     lines = ["# DSMC validation summary", "",
              f"d = {res['dimension']}, N = {res['particles']} per run, {res['runs']} runs per "
              f"point, seed {res['seed']}, wall {res['wall_time_s']:.0f} s; theory "
-             f"{'available' if res['theory_available'] else 'not available'}; theory "
-             f"columns: {', '.join(cols)}.", "",
+             f"{'available' if res['theory_available'] else 'not available'}.", "",
+             "Theory columns (granmix.evaluate arguments): "
+             + "; ".join(f"{c}: {args.get(c, '?')}" for c in cols)
+             + ".  (!): the theory point carries a status flag (granmix.evaluate status_text).", "",
              "## Homogeneous cooling state", ""]
-    head = "| m1/m2 | alpha | "
+    hcols = _hcs_plot_columns(cols)
     for q in HCS_QUANTITIES:
-        head += f"{q} DSMC | " + " | ".join(f"{q} {c}" for c in cols) + " | "
-    lines += [head.rstrip(), "|" + "---|" * (2 + len(HCS_QUANTITIES) * (1 + len(cols)))]
-    for r in res["hcs"]:
-        line = f"| {r['mass_ratio']:g} | {r['alpha']:g} | "
-        for q in HCS_QUANTITIES:
-            line += f"{_fmt(r[q], r[q + '_err'])} | " + " | ".join(
-                _fmt(_th(r, c, q)) for c in cols) + " | "
-        lines.append(line.rstrip())
+        lines += [f"### {q}", "", "| m1/m2 | alpha | DSMC | " + " | ".join(hcols) + " |",
+                  "|" + "---|" * (3 + len(hcols))]
+        for r in res["hcs"]:
+            lines.append(f"| {r['mass_ratio']:g} | {r['alpha']:g} | {_fmt(r[q], r[q + '_err'])} | "
+                         + " | ".join(_fmt(_th(r, c, q)) + _flag(r, c) for c in hcols) + " |")
+        lines.append("")
     if res["transport"]:
-        lines += ["", "## Tracer D (x1 -> 0) and eta (campaign x1); units m2 = sigma2 = n = T = 1",
-                  "", "| m1/m2 | alpha | D DSMC (MSD) | D DSMC (GK) | " +
-                  " | ".join(f"D {c}" for c in cols) + " | eta DSMC | " +
-                  " | ".join(f"eta {c}" for c in cols) + " |",
-                  "|" + "---|" * (4 + 2 * len(cols) + 1)]
+        lines += ["## Tracer D (x1 -> 0) and eta (campaign x1); units m2 = sigma2 = n = T = 1", "",
+                  "| m1/m2 | alpha | D DSMC (MSD) | D DSMC (GK) | " +
+                  " | ".join(f"D {c}" for c in cols) + " |", "|" + "---|" * (4 + len(cols))]
         for r in res["transport"]:
             lines.append(
                 f"| {r['mass_ratio']:g} | {r['alpha']:g} | {_fmt(r['D'], r['D_err'])} | "
                 f"{_fmt(r['D_gk'], r['D_gk_err'])} | "
-                + " | ".join(_fmt((r.get("theory_D") or {}).get(c)) for c in cols)
-                + f" | {_fmt(r['eta'], r['eta_err'])} | "
-                + " | ".join(_fmt((r.get("theory_eta") or {}).get(c)) for c in cols) + " |")
+                + " | ".join(_fmt((r.get("theory_D") or {}).get(c)) + _flag(r, c, status_key="theory_status_D")
+                             for c in cols) + " |")
+        lines += ["", "| m1/m2 | alpha | eta DSMC | " + " | ".join(f"eta {c}" for c in cols) + " |",
+                  "|" + "---|" * (3 + len(cols))]
+        for r in res["transport"]:
+            lines.append(
+                f"| {r['mass_ratio']:g} | {r['alpha']:g} | {_fmt(r['eta'], r['eta_err'])} | "
+                + " | ".join(_fmt((r.get("theory_eta") or {}).get(c))
+                             + _flag(r, c, status_key="theory_status_eta") for c in cols) + " |")
+        lines.append("")
     if res.get("ce_transport"):
         from .transport import TRANSPORT_NAMES
 
-        lines += ["", "## All Navier-Stokes coefficients (measure_transport, campaign x1)", "",
+        lines += ["## All Navier-Stokes coefficients (measure_transport, campaign x1)", "",
                   "| m1/m2 | alpha | coefficient | DSMC | " + " | ".join(cols) + " |",
                   "|" + "---|" * (4 + len(cols))]
         for r in res["ce_transport"]:
             for q in TRANSPORT_NAMES:
                 lines.append(f"| {r['mass_ratio']:g} | {r['alpha']:g} | {q} | "
                              f"{r[q]:.4g} ± {r[q + '_err']:.2g} | "
-                             + " | ".join(_fmt(_th(r, c, q)) for c in cols) + " |")
+                             + " | ".join(_fmt(_th(r, c, q)) + _flag(r, c) for c in cols) + " |")
     (out / "summary.md").write_text("\n".join(lines) + "\n")
 
 
