@@ -10,9 +10,10 @@ tests/reference/classical_hard_spheres.py) and the GMD06 mixture mu = 4, x1 = 0.
 table, tests/reference/kineticgas_hard_spheres.csv, highest order).
 
 ``inelastic``: GMD06's Fig. 1-6 states (mu = 0.5, 1, 2, 4; omega = 1; x1 = 0.2; alpha = 0.5, 0.7,
-0.9) against the theory columns of granmix.dsmc.cli.THEORY_COLUMNS (GMD06 and its Maxwellian
-reference; high-order theories are one entry there); writes results.json, table.md and
-transport_dsmc_vs_theory.png.
+0.9) against the theory columns :data:`TABLE_COLUMNS` (GMD06, Sonine N = 4 and 6, HCS K = 0
+and 4, both high orders; all from granmix.evaluate, recomputed by ``table``); writes
+results.json, table.md and transport_dsmc_vs_theory.png.  The elastic table also compares with
+granmix.evaluate at Sonine order 8 (converged Chapman-Enskog).
 
 Every run is reproducible from its seed; the machine, command, CPU times and collision counts
 are written to the output.  Run with ``nice -n 10`` on a shared machine.
@@ -33,7 +34,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from granmix.dsmc.cli import THEORY_COLUMNS, _theory  # noqa: E402
+from granmix.dsmc.cli import THEORY_COLUMNS, _theory, theory_columns  # noqa: E402
 from granmix.dsmc.transport import TRANSPORT_NAMES, measure_transport  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -136,19 +137,23 @@ def _elastic_table(out, res):
     lines = [f"Machine: {res['machine']}", f"Command: `{res['command']}`", ""]
     for name, row in res["cases"].items():
         a = row["attrs"]
+        s8 = _theory(mass_ratio=a["mass_ratio"], size_ratio=a["size_ratio"], x1=a["x1"], alpha=1.0,
+                     dimension=a["dimension"], sonine_order=8)
         lines += [f"### {name}: mu = {a['mass_ratio']:g}, x1 = {a['x1']:g}, alpha = 1 "
                   f"(reference: {row['reference_source']})", "",
                   f"N = {a['particles']} x {a['runs']} runs x {a['cycles']} cycles; "
                   f"{a['collisions']:.3g} collisions, CPU {a['cpu_time_s']:.0f} s, "
                   f"wall {row['wall_s']:.0f} s", "",
-                  "| coefficient | DSMC | reference | DSMC/ref - 1 | (DSMC - ref)/err | rel. err |",
-                  "|---|---|---|---|---|---|"]
+                  "| coefficient | DSMC | rel. err | Sonine N=8 (granmix.evaluate) | DSMC/N8 - 1 | "
+                  "(DSMC - N8)/err | reference | (DSMC - ref)/err |",
+                  "|---|---|---|---|---|---|---|---|"]
         for k in TRANSPORT_NAMES:
             v, e, r = row[k], row[k + "_err"], row["reference"][k]
-            rel = f"{v / r - 1:+.4f}" if r else "-"
-            rerr = f"{e / abs(r):.4f}" if r else f"(abs {e:.2g})"
-            lines.append(f"| {k} | {v:.5g} ± {e:.2g} | {r:.6g} | {rel} | {(v - r) / e:+.2f} | "
-                         f"{rerr} |")
+            t = s8[k] if abs(s8[k]) > 1e-12 * (abs(v) + e) else 0.0
+            rel = f"{v / t - 1:+.4f}" if t else "-"
+            rerr = f"{e / abs(t):.4f}" if t else f"(abs {e:.2g})"
+            lines.append(f"| {k} | {v:.5g} ± {e:.2g} | {rerr} | {t:.6g} | {rel} | {(v - t) / e:+.2f} | "
+                         f"{r:.6g} | {(v - r) / e:+.2f} |")
         lines.append("")
     (out / "elastic.md").write_text("\n".join(lines) + "\n")
 
@@ -187,21 +192,36 @@ def run_inelastic(out: Path, particles, runs, cycles, seed, workers, mus=MUS, al
     return res
 
 
+#: theory columns of the inelastic table (granmix.evaluate keyword arguments); at alpha = 0.5 the
+#: inelastic Sonine series is asymptotic (it oscillates beyond N of about 8): N = 4 and 6 shown
+TABLE_COLUMNS = [c for c in theory_columns(6, 4) if c[0] not in ("K=4 linear",)]
+TABLE_COLUMNS.insert(1, ("Sonine N=4", {"sonine_order": 4}))
+
+
 def make_table(out: Path):
     res = json.loads((out / "results.json").read_text())
     rows = sorted(res["rows"], key=lambda r: (r["mass_ratio"], r["alpha"]))
-    cols = [n for n, _ in THEORY_COLUMNS]
+    cols = [n for n, _ in TABLE_COLUMNS]
+    for r in rows:      # the theory as it stands now (granmix.evaluate), not as stored
+        th = {name: _theory(mass_ratio=r["mass_ratio"], size_ratio=1.0, x1=r["x1"], alpha=r["alpha"],
+                            dimension=3, **kw) for name, kw in TABLE_COLUMNS}
+        r["theory"] = {n: ({q: v.get(q) for q in TRANSPORT_NAMES + ("gamma", "zeta_star", "status_text")}
+                           if isinstance(v, dict) else None) for n, v in th.items()}
     lines = [f"Machine: {res.get('machine')}", f"Command: `{res.get('command')}`", "",
-             "| mu | alpha | coefficient | DSMC | " + " | ".join(cols) + " | DSMC/"
-             + cols[0] + " |", "|---|---|---|---|" + "---|" * len(cols) + "---|"]
+             "(!): theory point with a status flag (granmix.evaluate status_text); last column: "
+             "(DSMC - GMD06)/err.", "",
+             "| mu | alpha | coefficient | DSMC | " + " | ".join(cols) + " | (DSMC-GMD06)/err |",
+             "|---|---|---|---|" + "---|" * len(cols) + "---|"]
     for r in rows:
         for k in TRANSPORT_NAMES:
             th = [(r["theory"].get(c) or {}).get(k) for c in cols]
-            ratio = r[k] / th[0] if th[0] not in (None, 0.0) else float("nan")
+            flags = ["" if (r["theory"].get(c) or {}).get("status_text") in (None, "ok") else " (!)"
+                     for c in cols]
+            z = (r[k] - th[0]) / r[k + "_err"] if th[0] is not None and r[k + "_err"] > 0 else float("nan")
             lines.append(f"| {r['mass_ratio']:g} | {r['alpha']:g} | {k} | {r[k]:.4g} ± "
                          f"{r[k + '_err']:.2g} | " + " | ".join(
-                             "n/a" if t is None else f"{t:.4g}" for t in th)
-                         + f" | {ratio:.3f} |")
+                             "n/a" if t is None else f"{t:.4g}{f}" for t, f in zip(th, flags))
+                         + f" | {z:+.1f} |")
     cost = [f"mu={r['mass_ratio']:g} alpha={r['alpha']:g}: {r['attrs']['collisions']:.3g} "
             f"collisions, CPU {r['attrs']['cpu_time_s']:.0f} s" for r in rows]
     lines += ["", "Costs: " + "; ".join(cost)]
@@ -226,10 +246,10 @@ def _figure(out, rows, cols):
             col = colors[ci % len(colors)]
             ax.errorbar(al, [r[k] for r in rr], yerr=[r[k + "_err"] for r in rr], fmt="o",
                         color=col, capsize=3, label=f"DSMC mu={mu:g}")
-            for c, ls in zip(cols, ("-", ":", "--", "-.")):
+            for c, ls in zip(cols, ("-", ":", "--", "-.", (0, (5, 1)), (0, (1, 3)))):
                 ys = [(r["theory"].get(c) or {}).get(k) for r in rr]
                 if all(isinstance(y, float) for y in ys):
-                    ax.plot(al, ys, ls, color=col, label=(c if ci == 0 else None))
+                    ax.plot(al, ys, linestyle=ls, color=col, label=(c if ci == 0 else None))
         ax.set_title(k)
         ax.set_xlabel("alpha")
     axes[0, 0].legend(fontsize=6)
