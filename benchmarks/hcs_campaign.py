@@ -42,6 +42,7 @@ COLUMNS = [
     ("K=3 quad", dict(hcs_order=3, hcs_closure="quadratic")),
     ("K=3 full", dict(hcs_order=3, hcs_closure="full")),
     ("K=4 lin", dict(hcs_order=4, hcs_closure="linear")),
+    ("K=4 quad", dict(hcs_order=4, hcs_closure="quadratic")),
     ("K=4 full", dict(hcs_order=4, hcs_closure="full")),
 ]
 
@@ -128,7 +129,7 @@ def table(out: Path):
                 v = th[c][i][q]
                 flag = "" if th[c][i]["status"] == "ok" else " (!)"
                 cells.append(f"{v:.4f}{flag}")
-            lines.append(f"| {r['mass_ratio']:g} | {r['alpha']:g} | {r[q]:.4f} ± {r[q + '_err']:.4f} | "
+            lines.append(f"| {r['mass_ratio']:g} | {r['alpha']:g} | {r[q]:.4f} ± {r[q + '_err']:.1g} | "
                          + " | ".join(cells) + " |")
         lines.append("")
     # summary: deviation from DSMC per column
