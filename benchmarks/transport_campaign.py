@@ -116,10 +116,14 @@ def elastic_references():
     }
 
 
-def run_elastic(out: Path, particles, runs, cycles, seed, workers):
+def run_elastic(out: Path, particles, runs, cycles, seed, workers, cases=None):
     refs = elastic_references()
-    res = {"machine": _machine(), "command": " ".join(sys.argv), "cases": {}}
+    path = out / "elastic.json"
+    res = json.loads(path.read_text()) if path.exists() else {"cases": {}}
+    res.update(machine=_machine(), command=" ".join(sys.argv))
     for k, (name, ref) in enumerate(refs.items()):
+        if cases is not None and name not in cases:
+            continue
         t0 = time.perf_counter()
         ds = measure_transport(alpha=1.0, particles=particles, runs=runs, cycles=cycles,
                                seed=seed + k, main_repeat=1, max_workers=workers,
@@ -271,10 +275,13 @@ def main(argv=None):
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--mass-ratios", type=str, default=None)
     ap.add_argument("--alphas", type=str, default=None)
+    ap.add_argument("--cases", type=str, default=None,
+                    help="elastic: comma separated subset of one_component,mixture_mu4")
     a = ap.parse_args(argv)
     a.out.mkdir(parents=True, exist_ok=True)
     if a.mode == "elastic":
-        run_elastic(a.out, a.particles, a.runs, a.cycles, a.seed, a.workers)
+        run_elastic(a.out, a.particles, a.runs, a.cycles, a.seed, a.workers,
+                    a.cases.split(",") if a.cases else None)
     elif a.mode == "inelastic":
         mus = tuple(float(x) for x in a.mass_ratios.split(",")) if a.mass_ratios else MUS
         als = tuple(float(x) for x in a.alphas.split(",")) if a.alphas else ALPHAS

@@ -899,6 +899,22 @@ def measure_transport(mass_ratio: float, size_ratio: float, x1: float,
     se_curves["U"] = np.std([b[1] for b in blk], axis=0, ddof=1) / math.sqrt(G)
     cv_m, cu_m = curves_of(mean)
     plans = plan_all(cv_m, sig_vec, cu_m, sig_U, hcs, cutoff, se_curves)
+
+    def _label(key):
+        return f"{key[0]}{'j' if key[1] == 0 else 'q'}" if isinstance(key, tuple) else key
+
+    # tails that decay slower than 1.25 x the growth e^(zeta* s/2) of the propagator are
+    # flagged (tail_unstable); a fitted tail rate that does not exceed zeta*/2 at all (no
+    # finite tail integral; in practice a noisy fit on a curve already cut at the 1 % /
+    # 5-sigma level) is dropped: that curve is integrated to its cut-off without a tail
+    # (tail_dropped), the cut-off check and its share of the error stay
+    tail_unstable = [_label(k) for k, c in plans.items()
+                     if 0.0 < c.rate < 1.25 * 0.5 * abs(hcs.zeta)]
+    tail_dropped = []
+    for key, c in plans.items():
+        if isinstance(key, tuple) and 0.0 < c.rate <= 0.5 * abs(hcs.zeta):
+            plans[key] = Cutoff(c.ncut, c.lo, 0.0)
+            tail_dropped.append(_label(key))
     # the same with the curves followed further (half the levels): the change measures
     # the dependence on the cut-off and on the exponential tail model
     plans2 = plan_all(cv_m, sig_vec, cu_m, sig_U, hcs, 0.5 * cutoff, se_curves, 2.5)
@@ -907,11 +923,9 @@ def measure_transport(mass_ratio: float, size_ratio: float, x1: float,
     # its halved cut-off without a tail model (a change of the cut-off all the same)
     check_no_tail = []
     for key, c in plans2.items():
-        w = 0.5 * abs(hcs.zeta)
-        if 0.0 < c.rate <= w:
+        if isinstance(key, tuple) and 0.0 < c.rate <= 0.5 * abs(hcs.zeta):
             plans2[key] = Cutoff(c.ncut, c.lo, 0.0)
-            check_no_tail.append(f"{key[0]}{'j' if key[1] == 0 else 'q'}" if isinstance(key, tuple)
-                                 else key)
+            check_no_tail.append(_label(key))
     est = estimate(mean, plans=plans)
     tot = resp.sum(axis=0)
     loo = [estimate((tot - resp[k]) / (G - 1), plans=plans) for k in range(G)]
@@ -1001,10 +1015,8 @@ def measure_transport(mass_ratio: float, size_ratio: float, x1: float,
         seed=int(seed) if not isinstance(seed, np.random.SeedSequence) else -1,
         amplitude=float(amplitude), extrapolate=int(bool(extrapolate)),
         window=float(sig_vec[-1]), window_shear=float(sig_U[-1]), cutoff=float(cutoff),
-        tail_unstable=",".join(
-            (f"{k[0]}{'j' if k[1] == 0 else 'q'}" if isinstance(k, tuple) else k)
-            for k, c in plans.items()
-            if 0.0 < c.rate < 1.25 * 0.5 * abs(hcs.zeta)),
+        tail_unstable=",".join(tail_unstable),
+        tail_dropped=",".join(tail_dropped),
         window_short=",".join(
             (f"{k[0]}{'j' if k[1] == 0 else 'q'}" if isinstance(k, tuple) else k)
             for k, c in plans.items()
