@@ -8,7 +8,8 @@ For every alpha the tracer diffusion coefficient is measured with
    from the a-priori estimate of the relaxation time, MSD fit from min(8 tau, S/2));
 2. + segments of 20 measured VACF integral times (pilot run), fit from 8 tau;
 3. + transient of 10 measured autocorrelation times of the tracer temperature ratio;
-4. + tracers started at the theory's temperature ratio (= the new defaults);
+4. + tracers started at the theory's (GMD06) temperature ratio, passed as a number (the default
+   of the first campaign; the default is now start_gamma="pilot", the pilot run's own value);
 
 and compared with the theory columns of granmix.dsmc.cli.THEORY_COLUMNS at x1 = 1e-6.  The
 HCS error bars of gamma (x1 = 0.2) from measured correlation times are compared with the plain
@@ -33,7 +34,7 @@ CONFIGS = {
     "1 old defaults": dict(pilot=False, transient=10.0, start_gamma=None, segment_length="old"),
     "2 + segments 20 tau_v": dict(transient=10.0, start_gamma=None),
     "3 + transient 10 tau_g": dict(start_gamma=None),
-    "4 + start at theory gamma (new defaults)": dict(),
+    "4 + start at theory gamma (new defaults)": dict(start_gamma="GMD06"),
 }
 
 
@@ -63,6 +64,8 @@ def main(argv=None):
             if any(r["alpha"] == alpha and r["config"] == name for r in res["rows"]):
                 continue
             kw = dict(cfg)
+            if kw.get("start_gamma") == "GMD06":       # the theory's value, passed as a number
+                kw["start_gamma"] = th["GMD06 (K=1)"]["gamma"]
             if kw.get("segment_length") == "old":
                 kw["segment_length"] = _default_segment_length(p)
             t0 = time.perf_counter()

@@ -371,21 +371,6 @@ def _tracer_pilot_task(pd: dict, particles: int, tracers: int, ss, ds: float,
                 collisions=out["collisions"], candidates=out["candidates"], wall=out["wall"])
 
 
-def _theory_tracer_gamma(p: MixtureParams) -> float:
-    """T1/T2 of a tracer from granmix.evaluate (first Sonine, x1 -> 0), or 1 when the
-    theory module is not available (lazy import: granmix.dsmc does not depend on it)."""
-    try:
-        import granmix
-
-        r = granmix.evaluate(mass_ratio=p.mass_ratio, size_ratio=p.size_ratio, x1=1e-6,
-                             alpha11=p.alpha22, alpha22=p.alpha22, alpha12=p.alpha12,
-                             dimension=p.dimension)
-        g = float(r["gamma"])
-        return g if math.isfinite(g) and g > 0 else 1.0
-    except Exception:  # pragma: no cover - theory absent or failing
-        return 1.0
-
-
 def _default_segment_length(p: MixtureParams) -> float:
     # rough velocity-relaxation time of the tracer in scaled time (elastic equal
     # masses: ~0.75), corrected by the bath cooling; 16 relaxation times.
@@ -403,7 +388,7 @@ def measure_tracer_diffusion(mass_ratio: float, size_ratio: float,
                              segments: int = 10, segment_length: float | None = None,
                              ds: float = 0.05, record_every: int = 1,
                              fit_start: float | None = None,
-                             start_gamma: float | str | None = "theory",
+                             start_gamma: float | str | None = "pilot",
                              pilot: bool = True,
                              executor: Executor | None = None,
                              max_workers: int | None = None,
@@ -428,8 +413,11 @@ def measure_tracer_diffusion(mass_ratio: float, size_ratio: float,
     VACF has decayed below 2 %) and the integrated autocorrelation time tau_g of the
     tracer temperature ratio; defaults are ``segment_length`` = 20 tau_v,
     ``fit_start`` = 8 tau_v, ``transient`` = max(10, 10 tau_g).  The tracers start at
-    the temperature ratio ``start_gamma`` ("theory": granmix.evaluate's x1 -> 0
-    gamma; a number; None or 1: the bath temperature).  Convergence checks in the
+    the temperature ratio ``start_gamma``: "pilot" (default) the mean T1/T2 of the pilot
+    run (which starts at the bath temperature and relaxes for s = 20), a number (e.g. a
+    theory value, ``float(granmix.evaluate(..., x1=1e-6).gamma)``), or None: the bath
+    temperature (T1 = T2).  ``granmix.dsmc`` does not call the theory: it is the
+    independent check of it.  Convergence checks in the
     result: ``D_late`` (MSD slope over the second half of the segments only),
     ``D_gk_half`` (Green–Kubo integral to half the segment), the VACF left at the
     segment end, and the drift of gamma between the two halves of the measurement.
@@ -448,11 +436,13 @@ def measure_tracer_diffusion(mass_ratio: float, size_ratio: float,
         check_positive("transient", transient)
     if segment_length is not None:
         check_positive("segment_length", segment_length)
-    if isinstance(start_gamma, str):
-        if start_gamma != "theory":
-            raise ValueError(f"start_gamma must be 'theory', None or a positive number, got "
-                             f"{start_gamma!r}")
-        g0 = _theory_tracer_gamma(p)
+    from_pilot = isinstance(start_gamma, str)
+    if from_pilot:
+        if start_gamma != "pilot":
+            raise ValueError(f"start_gamma must be 'pilot', None or a positive number, got "
+                             f"{start_gamma!r} (for a theory value pass the number, e.g. "
+                             f"float(granmix.evaluate(..., x1=1e-6).gamma))")
+        g0 = 1.0
     elif start_gamma is None:
         g0 = 1.0
     else:
@@ -462,10 +452,13 @@ def measure_tracer_diffusion(mass_ratio: float, size_ratio: float,
     t0 = time.perf_counter()
     S_old = _default_segment_length(p)
     pil = None
-    if pilot and (segment_length is None or fit_start is None or transient is None):
+    if pilot and (segment_length is None or fit_start is None or transient is None
+                  or from_pilot):
         pil = run_ensemble(_tracer_pilot_task,
                            [(p.as_attrs(), min(particles, 10000), min(tracers, 10000),
                              seeds[-1], float(ds), g0, S_old, 20.0)], executor, max_workers)[0]
+        if from_pilot and math.isfinite(pil["gamma"]) and pil["gamma"] > 0:
+            g0 = float(pil["gamma"])
     if segment_length is None:
         S = max(20.0 * pil["tau_vacf"], 2.0) if pil else S_old
     else:
