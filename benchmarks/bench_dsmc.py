@@ -1,5 +1,8 @@
 """Benchmark of the DSMC: collision step, full time step, transport measurement.
 
+Rates are per core: candidates per second of CPU time of this single-threaded process
+(``time.process_time``), so that the other jobs of a shared machine do not count.
+
 1. Candidates processed per second per core by the compiled numba NTC kernel
    (``kernel.ntc_step``), against a plain vectorised NumPy implementation of the same
    step (``granmix.dsmc.numpy_ref``, the baseline) in the same run; both single threaded.
@@ -46,10 +49,10 @@ def bench_numba(particles, seconds, args):
     K.bench_steps(*a, dtau, 2)           # compile / warm up
     ncand = 0
     nsteps = 10
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     while True:
         ncand += K.bench_steps(*a, dtau, nsteps)
-        el = time.perf_counter() - t0
+        el = time.process_time() - t0
         if el > seconds:
             break
         nsteps = min(2 * nsteps, 400)
@@ -63,12 +66,12 @@ def bench_numpy(particles, seconds, args):
     ntc_step_numpy(sim.v, sim.n1, sim.m, sim.sigp, sim.alpha, sim.beta, sim.volume,
                    sim.gmax, rem, dtau, rng)
     ncand = 0
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     while True:
         nc, _, _ = ntc_step_numpy(sim.v, sim.n1, sim.m, sim.sigp, sim.alpha, sim.beta,
                                   sim.volume, sim.gmax, rem, dtau, rng)
         ncand += nc
-        el = time.perf_counter() - t0
+        el = time.process_time() - t0
         if el > seconds:
             break
     return ncand / el, ncand, el
@@ -81,10 +84,10 @@ def bench_advance(particles, seconds, args, transport_mode):
     buf = np.empty((nsteps, 2 * d + 5)) if transport_mode else None
     sim.advance(nsteps, args.ds, fluxes=buf)          # compile / warm up
     c0 = sim.candidates
-    t0 = time.perf_counter()
-    while time.perf_counter() - t0 < seconds:
+    t0 = time.process_time()
+    while time.process_time() - t0 < seconds:
         sim.advance(nsteps, args.ds, fluxes=buf)
-    el = time.perf_counter() - t0
+    el = time.process_time() - t0
     return (sim.candidates - c0) / el
 
 
