@@ -69,6 +69,18 @@ def test_generated_closed_forms_are_current():
     assert r.returncode == 0, r.stderr
 
 
+def test_stored_rule_tables_are_current():
+    """The Gauss rules loaded at import (src/granmix/theory/sonine/_rule_tables.npz) are the
+    ones built from the generated recurrence (tools/derive/sonine_rule_tables.py --check), and
+    the module uses them."""
+    r = subprocess.run([sys.executable, str(ROOT / "tools/derive/sonine_rule_tables.py"), "--check"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    x, w = basis.halfrange_rule(7)
+    np.testing.assert_allclose(basis.HALF_X[7, :7], x, rtol=1e-14)
+    np.testing.assert_allclose(basis.HALF_W[7, :7], w, rtol=1e-14)
+
+
 def test_perp_tables_against_quadrature():
     """h, t1, t2 are the Laguerre moments E[R^e L_a L_b], R ~ Gamma(beta + 1)."""
     for beta in (-0.5, 0.0):

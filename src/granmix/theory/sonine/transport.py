@@ -63,7 +63,7 @@ import math
 import numba
 import numpy as np
 
-from .basis import NODES_MAX, laguerre_all, laguerre_rule
+from .basis import LAG_W, LAG_X, NODES_MAX, laguerre_all
 from .closed_forms import LAM_MAX, LAM_MIN, eval_transport_dense
 from .integrals import pair_transport_families
 
@@ -80,19 +80,8 @@ TRANSPORT_OUTPUTS = ("D_star", "Dp_star", "Dprime_star", "K_dpp", "K_l", "K_lam"
                      "vector_singular", "heat_singular", "tensor_singular", "nu_star")
 
 
-def _source_rules():
-    X = np.zeros((2, NODES_MAX + 1, NODES_MAX))
-    W = np.zeros((2, NODES_MAX + 1, NODES_MAX))
-    for di, d in enumerate((2, 3)):
-        for n in range(1, NODES_MAX + 1):
-            x, w = laguerre_rule(n, d / 2 - 1)
-            X[di, n, :n] = x
-            W[di, n, :n] = w
-    return X, W
-
-
 #: Gauss rules of the Gamma(d/2) density for the source projections, [d - 2, n, :n]
-SRC_X, SRC_W = _source_rules()
+SRC_X, SRC_W = LAG_X, LAG_W
 
 
 def source_rule(d):
