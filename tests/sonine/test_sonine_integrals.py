@@ -69,6 +69,18 @@ def test_generated_closed_forms_are_current():
     assert r.returncode == 0, r.stderr
 
 
+def test_stored_rule_tables_are_current():
+    """The Gauss rules loaded at import (src/granmix/theory/sonine/_rule_tables.npz) are the
+    ones built from the generated recurrence (tools/derive/sonine_rule_tables.py --check), and
+    the module uses them."""
+    r = subprocess.run([sys.executable, str(ROOT / "tools/derive/sonine_rule_tables.py"), "--check"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    x, w = basis.halfrange_rule(7)
+    np.testing.assert_allclose(basis.HALF_X[7, :7], x, rtol=1e-14)
+    np.testing.assert_allclose(basis.HALF_W[7, :7], w, rtol=1e-14)
+
+
 def test_perp_tables_against_quadrature():
     """h, t1, t2 are the Laguerre moments E[R^e L_a L_b], R ~ Gamma(beta + 1)."""
     for beta in (-0.5, 0.0):
@@ -98,8 +110,10 @@ def _engine_values(d, k, l, m, a1v, a2v, w1v):
     P2 = sp.expand(lag(m, al - 1, y2))
     P1 = sp.expand(lag(m, al - 1, y1))
     ints = {
-        "VL": (E.V1 @ E.V1P) * lag(l, al, y1) * lag(k, al, y1p) * P2 - (E.V1 @ E.V1) * lag(l, al, y1) * lag(k, al, y1) * P2,
-        "VM": (E.V2 @ E.V1P) * lag(l, al, y2) * lag(k, al, y1p) * P1 - (E.V2 @ E.V1) * lag(l, al, y2) * lag(k, al, y1) * P1,
+        "VL": ((E.V1 @ E.V1P) * lag(l, al, y1) * lag(k, al, y1p)
+               - (E.V1 @ E.V1) * lag(l, al, y1) * lag(k, al, y1)) * P2,
+        "VM": ((E.V2 @ E.V1P) * lag(l, al, y2) * lag(k, al, y1p)
+               - (E.V2 @ E.V1) * lag(l, al, y2) * lag(k, al, y1)) * P1,
         "TL": (E.traceless_contract(E.V1, E.V1P, d) * lag(l, al + 1, y1) * lag(k, al + 1, y1p)
                - E.traceless_contract(E.V1, E.V1, d) * lag(l, al + 1, y1) * lag(k, al + 1, y1)) * P2,
         "TM": (E.traceless_contract(E.V2, E.V1P, d) * lag(l, al + 1, y2) * lag(k, al + 1, y1p)
@@ -180,7 +194,6 @@ def test_closed_forms_equal_quadrature(d):
 # ------------------------------------------------------------- physics of the matrices
 def _matrices(d, N, M, x1, theta, alpha, aref, use_cf=True):
     x = np.array([x1, 1 - x1])
-    mu12 = 1.0 / (1.0 + theta[1] / theta[0])  # any value; only used through mu_ji below
     mu_ji = np.array([0.3, 0.7])
     cf = CF.dense_table(d, N, M) if use_cf else (np.zeros((0, 0)), 0, 0)
     return collision_matrices(float(d), N, M, x, np.asarray(theta, float), np.array([1.3, 0.8]),
