@@ -93,7 +93,7 @@ def _theory(**kw):
     try:
         import granmix  # noqa: WPS433 (lazy on purpose)
 
-        evaluate = getattr(granmix, "evaluate")
+        evaluate = granmix.evaluate
     except Exception:  # theory not available (yet)
         return None
     try:
