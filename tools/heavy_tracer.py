@@ -14,7 +14,7 @@ from __future__ import annotations
 import granmix
 
 ORDERS = (1, 2, 3, 4, 5, 6, 8, 10)
-HCS = ((0, None), (1, None), (2, "full"), (3, "full"), (3, "linear"), (4, "full"))
+HCS = ((0, None), (1, None), (2, "linear"), (3, "linear"), (3, "full"), (4, "linear"), (4, "full"))
 STATE = dict(mass_ratio=10.0, size_ratio=1.0, x1=1e-5)
 
 

@@ -57,8 +57,10 @@ __all__ = ["Approximation", "MODELS", "SONINE_SCHEMES", "HCS_ORDERS", "HCS_CLOSU
 SONINE_ORDER_MAX = 40
 #: highest order of the HCS (Sonine coefficients a_2 ... a_{K+1})
 HCS_ORDER_MAX = 4
-#: closure used by default for hcs_order >= 2 (chosen by comparison with DSMC, docs/dsmc.md)
-HCS_CLOSURE_DEFAULT = "full"
+#: closure used by default for hcs_order >= 2: "linear", chosen by comparison with DSMC
+#: (docs/dsmc.md, "HCS against the HCS order and the closure": as close to or closer than the
+#: quadratic/full closures in gamma and c_i at 12 states, and a unique root)
+HCS_CLOSURE_DEFAULT = "linear"
 
 SONINE_SCHEMES: dict = {
     None: ("GMD06", "first Sonine for mass flux and viscosity, second Sonine for heat flux (GMD06)"),
