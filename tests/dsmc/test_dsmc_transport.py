@@ -9,7 +9,7 @@ from granmix.dsmc.reference import (eta_elastic_hard_spheres,
 
 
 def test_elastic_self_diffusion():
-    ds = measure_tracer_diffusion(alpha=1.0, particles=3000, runs=2, segments=6, seed=1,
+    ds = measure_tracer_diffusion(mass_ratio=1.0, size_ratio=1.0, alpha=1.0, particles=3000, runs=2, segments=6, seed=1,
                                   max_workers=1)
     ref = self_diffusion_elastic_hard_spheres()
     assert abs(float(ds.D) - ref) < 4 * float(ds.D_err)
@@ -20,7 +20,8 @@ def test_elastic_self_diffusion():
 
 
 def test_elastic_shear_viscosity():
-    ds = measure_shear_viscosity(alpha=1.0, particles=5000, runs=2, relaxations=80,
+    ds = measure_shear_viscosity(mass_ratio=1.0, size_ratio=1.0, x1=0.5, alpha=1.0, particles=5000,
+                                 runs=2, relaxations=80,
                                  relax_length=5.0, seed=2, max_workers=1)
     ref = eta_elastic_hard_spheres()
     assert abs(float(ds.eta) - ref) < 4 * float(ds.eta_err)
@@ -31,13 +32,13 @@ def test_elastic_shear_viscosity():
 
 
 def test_inelastic_transport_runs_and_validates():
-    d = measure_tracer_diffusion(mass_ratio=2.0, alpha=0.7, particles=1500, runs=1,
+    d = measure_tracer_diffusion(mass_ratio=2.0, size_ratio=1.0, alpha=0.7, particles=1500, runs=1,
                                  segments=3, max_workers=1)
     assert float(d.D) > 0 and float(d.zeta_star) > 0 and float(d.gamma) > 1
-    v = measure_shear_viscosity(mass_ratio=2.0, x1=0.3, alpha=0.7, particles=2000, runs=1,
+    v = measure_shear_viscosity(mass_ratio=2.0, size_ratio=1.0, x1=0.3, alpha=0.7, particles=2000, runs=1,
                                 relaxations=8, max_workers=1)
     assert float(v.eta) > 0 and float(v.zeta_star) > 0
     with pytest.raises(ValueError, match="alpha12"):
-        measure_tracer_diffusion(alpha12=1.5)
+        measure_tracer_diffusion(1.0, 1.0, alpha22=1.0, alpha12=1.5)
     with pytest.raises(ValueError, match="epsilon"):
-        measure_shear_viscosity(epsilon=0.4)
+        measure_shear_viscosity(1.0, 1.0, 0.5, alpha=1.0, epsilon=0.4)

@@ -1,7 +1,7 @@
 """Command line for the DSMC validator.
 
 ``app`` is a :class:`typer.Typer` meant to be mounted as ``granmix dsmc``; it has
-the command ``hcs``.  :func:`validate_command` implements ``granmix validate --out
+the commands ``hcs`` and ``transport``.  :func:`validate_command` implements ``granmix validate --out
 DIR`` (register it with ``main_app.command("validate")(validate_command)``).
 
 Bad input prints one line on stderr naming the parameter and its valid range and
@@ -24,6 +24,36 @@ app = typer.Typer(add_completion=False, no_args_is_help=True,
                        "equation of a binary granular mixture.")
 
 ALPHAS = (0.5, 0.7, 0.9, 1.0)
+#: Sonine order of the high-order theory column (at alpha = 0.5 the inelastic Sonine series
+#: is asymptotic: it oscillates beyond N of about 8, so do not go higher there)
+SONINE_ORDER_DEFAULT = 6
+#: HCS order of the highest-HCS columns (granmix.models.HCS_ORDER_MAX)
+HCS_ORDER_DEFAULT = 4
+
+
+def theory_columns(sonine_order: int = SONINE_ORDER_DEFAULT, hcs_order: int = HCS_ORDER_DEFAULT
+                   ) -> list[tuple[str, dict]]:
+    """The theory columns of the DSMC tables: (column name, keyword arguments of
+    :func:`granmix.evaluate`).  Every theory number is granmix.evaluate's.
+
+    GMD06 (the default model: first/second Sonine fluxes on the linear first-Sonine HCS,
+    i.e. HCS order K = 1), the Sonine-``sonine_order`` fluxes (on the K = 1 HCS), the
+    Maxwellian HCS (K = 0), HCS order ``hcs_order`` with the "full" and the "linear"
+    closure (GMD06 fluxes), and both high orders together.
+    """
+    n, k = int(sonine_order), int(hcs_order)
+    return [
+        ("GMD06 (K=1)", {}),
+        (f"Sonine N={n}", {"sonine_order": n}),
+        ("K=0", {"hcs_order": 0}),
+        (f"K={k} full", {"hcs_order": k, "hcs_closure": "full"}),
+        (f"K={k} linear", {"hcs_order": k, "hcs_closure": "linear"}),
+        (f"N={n}, K={k} full", {"sonine_order": n, "hcs_order": k, "hcs_closure": "full"}),
+    ]
+
+
+#: the default theory columns (``granmix validate`` takes --sonine-order, --hcs-order)
+THEORY_COLUMNS = theory_columns()
 #: mole fraction passed to the theory for the tracer limit x1 -> 0
 TRACER_X1 = 1e-6
 
@@ -63,7 +93,7 @@ def _theory(**kw):
     try:
         import granmix  # noqa: WPS433 (lazy on purpose)
 
-        evaluate = getattr(granmix, "evaluate")
+        evaluate = granmix.evaluate
     except Exception:  # theory not available (yet)
         return None
     try:
@@ -108,7 +138,7 @@ def hcs(
     size_ratio: Annotated[float, typer.Option("--size-ratio", help="sigma1/sigma2 in (0, inf)")],
     x1: Annotated[float, typer.Option("--x1", help="mole fraction of species 1 in (0, 1)")],
     alpha: Annotated[Optional[float], typer.Option("--alpha", help="common restitution coefficient in (0, 1]")] = None,
-    alpha11: Annotated[Optional[float], typer.Option("--alpha11", help="restitution 1-1 (with --alpha22, --alpha12)")] = None,
+    alpha11: Annotated[Optional[float], typer.Option("--alpha11", help="restitution 1-1 (with --alpha22/12)")] = None,
     alpha22: Annotated[Optional[float], typer.Option("--alpha22", help="restitution 2-2")] = None,
     alpha12: Annotated[Optional[float], typer.Option("--alpha12", help="restitution 1-2")] = None,
     dimension: Annotated[int, typer.Option("--dimension", help="2 (disks) or 3 (spheres)")] = 3,
@@ -147,8 +177,9 @@ def hcs(
     except ValueError as exc:
         _fail(str(exc))
     wall = time.perf_counter() - t0
-    names = ["gamma", "c1", "c2", "zeta_star", "T1_over_T", "T2_over_T"]
-    result = {k: {"value": float(ds[k]), "err": float(ds[k + "_err"])} for k in names}
+    names = ["gamma", "c1", "c2", "a3_1", "a3_2", "zeta_star", "T1_over_T", "T2_over_T"]
+    result = {k: {"value": float(ds[k]), "err": float(ds[k + "_err"]),
+                  "tau": float(ds[k + "_tau"])} for k in names}
     th = None
     if theory:
         a = ds.attrs
@@ -188,6 +219,112 @@ def hcs(
               f"{ds.attrs['max_momentum_drift']:.1e}, wall {wall:.1f} s")
 
 
+@app.command("transport")
+def transport(
+    mass_ratio: Annotated[float, typer.Option("--mass-ratio", help="m1/m2 in (0, inf)")],
+    size_ratio: Annotated[float, typer.Option("--size-ratio", help="sigma1/sigma2 in (0, inf)")],
+    x1: Annotated[float, typer.Option("--x1", help="mole fraction of species 1 in (0, 1)")],
+    alpha: Annotated[Optional[float], typer.Option("--alpha", help="common restitution coefficient in (0, 1]")] = None,
+    alpha11: Annotated[Optional[float], typer.Option("--alpha11", help="restitution 1-1 (with --alpha22/12)")] = None,
+    alpha22: Annotated[Optional[float], typer.Option("--alpha22", help="restitution 2-2")] = None,
+    alpha12: Annotated[Optional[float], typer.Option("--alpha12", help="restitution 1-2")] = None,
+    dimension: Annotated[int, typer.Option("--dimension", help="2 (disks) or 3 (spheres)")] = 3,
+    particles: Annotated[int, typer.Option("--particles", help="particles per run")] = 20000,
+    runs: Annotated[int, typer.Option("--runs", help="independent runs (parallel)")] = 4,
+    cycles: Annotated[int, typer.Option("--cycles", help="passes over the experiment groups per run")] = 8,
+    seed: Annotated[int, typer.Option("--seed", help="master seed (>= 0)")] = 0,
+    amplitude: Annotated[float, typer.Option("--amplitude", help="perturbation amplitude in (0, 1]")] = 0.4,
+    extrapolate: Annotated[bool, typer.Option("--extrapolate/--no-extrapolate",
+                                              help="Richardson extrapolation to zero amplitude")] = True,
+    shape_order: Annotated[int, typer.Option("--shape-order", help="HCS-shape basis functions (0..6)")] = 3,
+    workers: Annotated[Optional[int], typer.Option("--workers", help="worker processes")] = None,
+    theory: Annotated[bool, typer.Option("--theory/--no-theory", help="add the granmix.evaluate columns")] = False,
+    json_out: Annotated[bool, typer.Option("--json", help="print one JSON object instead of a table")] = False,
+    quiet: Annotated[bool, typer.Option("--quiet", help="no progress bar on stderr")] = False,
+):
+    """All Navier-Stokes transport coefficients (D, Dp, D', D'', L, lambda, eta, kappa,
+    kappa_T, L_p) by DSMC solution of the first-order Chapman-Enskog equations."""
+    from ._params import check_int, check_positive
+
+    try:
+        _check_common(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12,
+                      dimension, particles, runs, seed)
+        check_int("cycles", cycles, 1)
+        check_positive("amplitude", amplitude)
+        if amplitude > 1:
+            raise ValueError(f"amplitude must be in (0, 1], got {amplitude!r}")
+        if not 0 <= shape_order <= 6:
+            raise ValueError(f"shape_order must be an integer in [0, 6], got {shape_order!r}")
+        if workers is not None:
+            check_int("workers", workers, 1)
+        if runs * cycles < 2:
+            raise ValueError("runs * cycles must be >= 2 for the error estimate")
+    except ValueError as exc:
+        _fail(str(exc))
+    from .transport import TRANSPORT_NAMES, measure_transport
+
+    ctx, cb = _progress_bar(1, "DSMC transport tasks", enabled=not quiet)
+    t0 = time.perf_counter()
+    try:
+        with ctx:
+            ds = measure_transport(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1,
+                                   alpha=alpha, alpha11=alpha11, alpha22=alpha22,
+                                   alpha12=alpha12, dimension=dimension, particles=particles,
+                                   runs=runs, cycles=cycles, seed=seed, amplitude=amplitude,
+                                   extrapolate=extrapolate, shape_order=shape_order,
+                                   max_workers=workers, progress=cb)
+    except ValueError as exc:
+        _fail(str(exc))
+    wall = time.perf_counter() - t0
+    payload = {}
+    for k in TRANSPORT_NAMES:
+        payload[k] = float(ds[k])
+        payload[k + "_err"] = float(ds[k + "_err"])
+    for k in ("gamma", "zeta_star", "dzeta_dx1", "dgamma_dx1"):
+        payload[k] = float(ds[k])
+        if k + "_err" in ds:
+            payload[k + "_err"] = float(ds[k + "_err"])
+    th = None
+    if theory:
+        a = ds.attrs
+        th = {name: _theory(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1,
+                            alpha11=a["alpha11"], alpha22=a["alpha22"], alpha12=a["alpha12"],
+                            dimension=dimension, **kw)
+              for name, kw in THEORY_COLUMNS}
+    if json_out:
+        payload["attrs"] = _jsonable(dict(ds.attrs))
+        payload["wall_time_s"] = wall
+        if th is not None:
+            payload["theory"] = _jsonable({n: ({k: v.get(k) for k in TRANSPORT_NAMES}
+                                               if isinstance(v, dict) else v)
+                                           for n, v in th.items()})
+        typer.echo(json.dumps(_jsonable(payload), indent=2))
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    tab = Table(title=f"DSMC transport  mu={mass_ratio:g} omega={size_ratio:g} x1={x1:g} "
+                      f"alpha=({ds.attrs['alpha11']:g},{ds.attrs['alpha22']:g},"
+                      f"{ds.attrs['alpha12']:g}) d={dimension}  (m2 = sigma2 = n = T = 1)")
+    tab.add_column("coefficient")
+    tab.add_column("DSMC", justify="right")
+    tab.add_column("std. error", justify="right")
+    if th is not None:
+        for name, _ in THEORY_COLUMNS:
+            tab.add_column(name, justify="right")
+    for k in TRANSPORT_NAMES:
+        row = [k, f"{payload[k]:.5g}", f"{payload[k + '_err']:.2g}"]
+        if th is not None:
+            for name, _ in THEORY_COLUMNS:
+                v = th[name].get(k) if isinstance(th[name], dict) else None
+                row.append("n/a" if not isinstance(v, float) else f"{v:.5g}")
+        tab.add_row(*row)
+    con = Console()
+    con.print(tab)
+    con.print(f"N={particles} x {runs} runs x {cycles} cycles, {ds.attrs['collisions']:.3g} "
+              f"collisions, CPU {ds.attrs['cpu_time_s']:.0f} s, wall {wall:.0f} s")
+
+
 def _jsonable(obj):
     if isinstance(obj, dict):
         return {str(k): _jsonable(v) for k, v in obj.items()}
@@ -208,6 +345,9 @@ def _jsonable(obj):
 
 
 # --------------------------------------------------------------------------- validate
+HCS_QUANTITIES = ("gamma", "c1", "c2", "a3_1", "a3_2", "zeta_star")
+
+
 def validate_command(
     out: Annotated[Path, typer.Option("--out", help="output directory")] = Path("validation"),
     mass_ratios: Annotated[str, typer.Option("--mass-ratios", help="comma separated m1/m2")] = "0.5,1,2,4,10",
@@ -218,8 +358,15 @@ def validate_command(
     particles: Annotated[int, typer.Option("--particles", help="particles per run")] = 10000,
     runs: Annotated[int, typer.Option("--runs", help="independent runs per point")] = 2,
     seed: Annotated[int, typer.Option("--seed", help="master seed")] = 0,
-    transport: Annotated[bool, typer.Option("--transport/--no-transport", help="measure D and eta")] = True,
+    transport: Annotated[bool, typer.Option("--transport/--no-transport", help="measure tracer D and eta")] = True,
+    ce: Annotated[bool, typer.Option("--ce/--no-ce", help="all Navier-Stokes coefficients (measure_transport)")] = True,
+    ce_cycles: Annotated[int, typer.Option("--ce-cycles", help="cycles per run of measure_transport")] = 2,
+    sonine_order: Annotated[int, typer.Option("--sonine-order", help="Sonine order N of the high-order "
+                                              "theory column (<= 8 at alpha = 0.5)")] = SONINE_ORDER_DEFAULT,
+    hcs_order: Annotated[int, typer.Option("--hcs-order", help="HCS order K of the highest-HCS "
+                                           "theory columns (2..4)")] = HCS_ORDER_DEFAULT,
     workers: Annotated[Optional[int], typer.Option("--workers", help="worker processes")] = None,
+    quiet: Annotated[bool, typer.Option("--quiet", help="no progress bar on stderr")] = False,
 ):
     """Small DSMC campaign drawn against the theory (granmix.evaluate) with error bars."""
     from ._params import check_int, check_positive, validate_mixture
@@ -234,13 +381,25 @@ def validate_command(
         check_int("particles", particles, 100)
         check_int("runs", runs, 1)
         check_int("seed", seed, 0)
+        check_int("ce_cycles", ce_cycles, 1)
+        from ..models import HCS_ORDER_MAX, SONINE_ORDER_MAX
+
+        if isinstance(sonine_order, bool) or not 1 <= sonine_order <= SONINE_ORDER_MAX:
+            raise ValueError(f"invalid --sonine-order={sonine_order!r}: must be an integer in "
+                             f"[1, {SONINE_ORDER_MAX}]")
+        if isinstance(hcs_order, bool) or not 2 <= hcs_order <= HCS_ORDER_MAX:
+            raise ValueError(f"invalid --hcs-order={hcs_order!r}: must be an integer in "
+                             f"[2, {HCS_ORDER_MAX}]")
+        if ce and runs * ce_cycles < 2:
+            raise ValueError("runs * ce_cycles must be >= 2 for the error estimate")
         if workers is not None:
             check_int("workers", workers, 1)
     except ValueError as exc:
         _fail(str(exc))
     run_validation(out, mrs, als, x1=x1, size_ratio=size_ratio, dimension=dimension,
                    particles=particles, runs=runs, seed=seed, transport=transport,
-                   workers=workers)
+                   workers=workers, ce=ce, ce_cycles=ce_cycles, show_progress=not quiet,
+                   columns=theory_columns(sonine_order, hcs_order))
 
 
 def _split(txt: str, name: str) -> list[str]:
@@ -255,23 +414,41 @@ def _split(txt: str, name: str) -> list[str]:
     return vals
 
 
+def _theory_columns(columns=None, **kw) -> dict:
+    """{column name: granmix.evaluate output (dict) or None} for ``columns`` (default
+    :data:`THEORY_COLUMNS`)."""
+    out = {}
+    for name, extra in (THEORY_COLUMNS if columns is None else columns):
+        th = _theory(**kw, **extra)
+        out[name] = th if isinstance(th, dict) and "error" not in th else None
+    return out
+
+
 def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, dimension=3,
                    particles=10000, runs=2, seed=0, transport=True, workers=None,
                    executor=None, hcs_duration=60.0, diffusion_segments=8,
-                   viscosity_relaxations=60, show_progress=True) -> dict:
-    """Run the campaign, write ``results.json``, ``summary.md`` and figures to ``out``."""
+                   viscosity_relaxations=60, ce=True, ce_cycles=2, ce_kwargs=None,
+                   show_progress=True, columns=None) -> dict:
+    """Run the campaign, write ``results.json``, ``summary.md`` and figures to ``out``.
+
+    Theory columns: ``columns`` (default :data:`THEORY_COLUMNS`, see :func:`theory_columns`;
+    granmix.evaluate with each entry's keyword arguments).  With ``ce`` every
+    Navier-Stokes coefficient is measured at the campaign's x1 by
+    :func:`granmix.dsmc.measure_transport` (``ce_cycles`` cycles per run, further arguments
+    in ``ce_kwargs``)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     from .experiments import measure_shear_viscosity, measure_tracer_diffusion, simulate_hcs
+    from .transport import TRANSPORT_NAMES, measure_transport
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     hcs_rows = []
-    n_tasks = len(mass_ratios) * len(alphas) * (3 if transport else 1)
+    n_tasks = len(mass_ratios) * len(alphas) * (1 + (2 if transport else 0) + (1 if ce else 0))
     ctx, cb = _progress_bar(n_tasks, "validation campaign", enabled=show_progress)
     done = 0
 
@@ -284,8 +461,12 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
     theory_ok = _theory(mass_ratio=1.0, size_ratio=1.0, x1=0.5, alpha11=0.9, alpha22=0.9,
                         alpha12=0.9, dimension=dimension, cumulants=True)
     theory_ok = theory_ok is not None and "error" not in theory_ok
+    columns = THEORY_COLUMNS if columns is None else list(columns)
+    cols = [n for n, _ in columns]
     k = 0
     dist_ds = None
+    ce_rows = []
+    tr_rows = []
     with ctx:
         for mr in mass_ratios:
             for a in alphas:
@@ -297,16 +478,14 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                 if a == min(alphas) and (dist_ds is None or mr == max(mass_ratios)):
                     dist_ds = ds
                 row = {"mass_ratio": mr, "alpha": a, "x1": x1, "size_ratio": size_ratio}
-                for q in ("gamma", "c1", "c2", "zeta_star"):
+                for q in HCS_QUANTITIES:
                     row[q] = float(ds[q])
                     row[q + "_err"] = float(ds[q + "_err"])
-                for cum in (True, False):
-                    th = _theory(mass_ratio=mr, size_ratio=size_ratio, x1=x1, alpha11=a,
-                                 alpha22=a, alpha12=a, dimension=dimension, cumulants=cum)
-                    row["theory_cumulants" if cum else "theory_maxwellian"] = _jsonable(th)
+                row["theory"] = _jsonable(_theory_columns(
+                    columns, mass_ratio=mr, size_ratio=size_ratio, x1=x1, alpha11=a, alpha22=a,
+                    alpha12=a, dimension=dimension))
                 hcs_rows.append(row)
                 tick()
-        tr_rows = []
         if transport:
             for mr in mass_ratios:
                 for a in alphas:
@@ -331,43 +510,68 @@ def run_validation(out: Path, mass_ratios, alphas, *, x1=0.2, size_ratio=1.0, di
                            "D_gk": float(dd.D_gk), "D_gk_err": float(dd.D_gk_err),
                            "D_vacf_tail_ratio": float(dd.attrs["vacf_tail_ratio"]),
                            "D_segment_length": float(dd.attrs["segment_length"]),
+                           "D_convergence": dd.attrs["convergence"],
                            "eta_tail_fraction": float(dv.attrs["tail_fraction"]),
                            "gamma_tracer": float(dd.gamma),
                            "gamma_tracer_err": float(dd.gamma_err),
                            "eta": float(dv.eta), "eta_err": float(dv.eta_err),
                            "zeta_star": float(dv.zeta_star),
                            "zeta_star_err": float(dv.zeta_star_err)}
-                    for cum in (True, False):
-                        # tracer limit of the mutual diffusion coefficient (n = 1)
-                        thD = _theory(mass_ratio=mr, size_ratio=size_ratio, x1=TRACER_X1,
-                                      alpha11=a, alpha22=a, alpha12=a, dimension=dimension,
-                                      cumulants=cum)
-                        thE = _theory(mass_ratio=mr, size_ratio=size_ratio, x1=x1, alpha11=a,
-                                      alpha22=a, alpha12=a, dimension=dimension,
-                                      cumulants=cum)
-                        key = "cumulants" if cum else "maxwellian"
-                        row[f"theory_D_{key}"] = (thD or {}).get("D")
-                        row[f"theory_eta_{key}"] = (thE or {}).get("eta")
+                    # tracer limit of the mutual diffusion coefficient (n = 1)
+                    thD = _theory_columns(columns, mass_ratio=mr, size_ratio=size_ratio, x1=TRACER_X1,
+                                          alpha11=a, alpha22=a, alpha12=a, dimension=dimension)
+                    thE = _theory_columns(columns, mass_ratio=mr, size_ratio=size_ratio, x1=x1,
+                                          alpha11=a, alpha22=a, alpha12=a, dimension=dimension)
+                    row["theory_D"] = {c: (thD[c] or {}).get("D") for c in cols}
+                    row["theory_eta"] = {c: (thE[c] or {}).get("eta") for c in cols}
+                    row["theory_gamma_tracer"] = {c: (thD[c] or {}).get("gamma") for c in cols}
+                    row["theory_status_D"] = {c: (thD[c] or {}).get("status_text") for c in cols}
+                    row["theory_status_eta"] = {c: (thE[c] or {}).get("status_text") for c in cols}
                     tr_rows.append(_jsonable(row))
+        if ce:
+            for mr in mass_ratios:
+                for a in alphas:
+                    dc = measure_transport(mass_ratio=mr, size_ratio=size_ratio, x1=x1,
+                                           alpha=a, dimension=dimension, particles=particles,
+                                           runs=runs, cycles=ce_cycles, seed=seed + 3000 + k,
+                                           executor=executor, max_workers=workers,
+                                           **(ce_kwargs or {}))
+                    k += 1
+                    tick()
+                    row = {"mass_ratio": mr, "alpha": a, "x1": x1}
+                    for q in TRANSPORT_NAMES:
+                        row[q] = float(dc[q])
+                        row[q + "_err"] = float(dc[q + "_err"])
+                    row["cpu_time_s"] = float(dc.attrs["cpu_time_s"])
+                    th = _theory_columns(columns, mass_ratio=mr, size_ratio=size_ratio, x1=x1,
+                                         alpha11=a, alpha22=a, alpha12=a, dimension=dimension)
+                    row["theory"] = {c: ({q: (th[c] or {}).get(q)
+                                          for q in (*TRANSPORT_NAMES, "status_text")}
+                                         if th[c] else None) for c in cols}
+                    ce_rows.append(_jsonable(row))
     wall = time.perf_counter() - t0
-    results = {"hcs": hcs_rows, "transport": tr_rows, "theory_available": theory_ok,
+    results = {"hcs": hcs_rows, "transport": tr_rows, "ce_transport": ce_rows,
+               "theory_available": theory_ok, "theory_columns": cols,
+               "theory_column_arguments": {n: kw for n, kw in columns},
                "dimension": dimension, "particles": particles, "runs": runs, "seed": seed,
                "wall_time_s": wall}
     (out / "results.json").write_text(json.dumps(_jsonable(results), indent=2))
-    _plot_hcs(plt, out, hcs_rows, mass_ratios)
+    _plot_hcs(plt, out, hcs_rows, mass_ratios, cols)
     if dist_ds is not None:
         _plot_distribution(plt, out, dist_ds)
     if tr_rows:
-        _plot_transport(plt, out, tr_rows, dimension)
+        _plot_transport(plt, out, tr_rows, dimension, cols)
+    if ce_rows:
+        _plot_ce(plt, out, ce_rows, cols)
     _write_summary(out, results)
     typer.echo(f"validation written to {out} ({wall:.0f} s; theory "
                f"{'available' if theory_ok else 'NOT available (granmix.evaluate missing)'})")
     return results
 
 
-def _th(row, key, q):
-    th = row.get(key)
-    if isinstance(th, dict) and q in th and th[q] is not None:
+def _th(row, col, q, key="theory"):
+    th = (row.get(key) or {}).get(col)
+    if isinstance(th, dict) and th.get(q) is not None:
         try:
             return float(th[q])
         except (TypeError, ValueError):
@@ -375,26 +579,35 @@ def _th(row, key, q):
     return None
 
 
-def _plot_hcs(plt, out, rows, mass_ratios):
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+_STYLES = ("-", ":", "--", "-.", (0, (5, 1)), (0, (1, 3)))
+
+
+def _hcs_plot_columns(cols):
+    """The columns that differ in the HCS (the flux Sonine order does not change it)."""
+    return [c for c in cols if not c.startswith("Sonine") and not c.startswith("N=")]
+
+
+def _plot_hcs(plt, out, rows, mass_ratios, cols):
+    qs = ("gamma", "c1", "c2", "a3_1", "a3_2", "zeta_star")
+    fig, axes = plt.subplots(2, 3, figsize=(14, 8))
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    cols = _hcs_plot_columns(cols)
     for ci, mr in enumerate(mass_ratios):
         rr = sorted([r for r in rows if r["mass_ratio"] == mr], key=lambda r: r["alpha"])
         al = [r["alpha"] for r in rr]
         col = colors[ci % len(colors)]
-        for ax, q in zip(axes, ("gamma", "c1", "c2")):
+        for ax, q in zip(axes.ravel(), qs):
             ax.errorbar(al, [r[q] for r in rr], yerr=[r[q + "_err"] for r in rr], fmt="o",
                         color=col, capsize=3, label=f"DSMC m1/m2={mr:g}")
-            for key, ls in (("theory_cumulants", "-"), ("theory_maxwellian", ":")):
-                ys = [_th(r, key, q) for r in rr]
+            for c, ls in zip(cols, _STYLES):
+                ys = [_th(r, c, q) for r in rr]
                 if all(y is not None for y in ys):
-                    ax.plot(al, ys, ls, color=col,
-                            label=(f"theory ({'with' if key.endswith('cumulants') else 'without'}"
-                                   f" c_i)" if ci == 0 else None))
-    for ax, q in zip(axes, ("gamma = T1/T2", "c1", "c2")):
+                    ax.plot(al, ys, linestyle=ls, color=col, label=(c if ci == 0 else None))
+    for ax, q in zip(axes.ravel(), ("gamma = T1/T2", "c1 = 2 a2,1", "c2 = 2 a2,2", "a3_1",
+                                    "a3_2", "zeta*")):
         ax.set_xlabel("alpha")
         ax.set_ylabel(q)
-    axes[0].legend(fontsize=7)
+    axes[0, 0].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out / "hcs_gamma_cumulants.png", dpi=120)
     plt.close(fig)
@@ -421,7 +634,7 @@ def _plot_distribution(plt, out, ds):
     plt.close(fig)
 
 
-def _plot_transport(plt, out, rows, d):
+def _plot_transport(plt, out, rows, d, cols):
     from .reference import eta_elastic_hard_spheres, self_diffusion_elastic_hard_spheres
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
@@ -434,12 +647,10 @@ def _plot_transport(plt, out, rows, d):
         for ax, q in ((axes[0], "D"), (axes[1], "eta")):
             ax.errorbar(al, [r[q] for r in rr], yerr=[r[q + "_err"] for r in rr], fmt="o",
                         color=col, capsize=3, label=f"DSMC m1/m2={mr:g}")
-            for key, ls in (("cumulants", "-"), ("maxwellian", ":")):
-                ys = [r.get(f"theory_{q}_{key}") for r in rr]
+            for c, ls in zip(cols, _STYLES):
+                ys = [(r.get(f"theory_{q}") or {}).get(c) for r in rr]
                 if all(y is not None for y in ys):
-                    ax.plot(al, ys, ls, color=col,
-                            label=(f"theory ({'with' if key == 'cumulants' else 'without'} c_i)"
-                                   if ci == 0 else None))
+                    ax.plot(al, ys, linestyle=ls, color=col, label=(c if ci == 0 else None))
     if d == 3:
         axes[0].plot([1.0], [self_diffusion_elastic_hard_spheres()], "k*", ms=10,
                      label="elastic exact, m1=m2")
@@ -457,6 +668,30 @@ def _plot_transport(plt, out, rows, d):
     plt.close(fig)
 
 
+def _plot_ce(plt, out, rows, cols):
+    names = ("D", "Dp", "Dprime", "Dpp", "L", "lambda", "eta", "kappa", "L_p")
+    fig, axes = plt.subplots(3, 3, figsize=(13, 11))
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    mrs = sorted({r["mass_ratio"] for r in rows})
+    for ax, q in zip(axes.ravel(), names):
+        for ci, mr in enumerate(mrs):
+            rr = sorted([r for r in rows if r["mass_ratio"] == mr], key=lambda r: r["alpha"])
+            al = [r["alpha"] for r in rr]
+            col = colors[ci % len(colors)]
+            ax.errorbar(al, [r[q] for r in rr], yerr=[r[q + "_err"] for r in rr], fmt="o",
+                        color=col, capsize=3, label=f"DSMC m1/m2={mr:g}")
+            for c, ls in zip(cols, _STYLES):
+                ys = [_th(r, c, q) for r in rr]
+                if all(y is not None for y in ys):
+                    ax.plot(al, ys, linestyle=ls, color=col, label=(c if ci == 0 else None))
+        ax.set_title(q, fontsize=9)
+        ax.set_xlabel("alpha")
+    axes[0, 0].legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(out / "ce_transport.png", dpi=110)
+    plt.close(fig)
+
+
 def _fmt(v, e=None):
     if v is None:
         return "n/a"
@@ -465,36 +700,64 @@ def _fmt(v, e=None):
     return f"{v:.4f} ± {e:.4f}"
 
 
+def _flag(row, col, key="theory", status_key=None):
+    """The mark " (!)" when the theory point carries a status flag (granmix.evaluate
+    status_text), else the empty string."""
+    if status_key is not None:
+        st = (row.get(status_key) or {}).get(col)
+    else:
+        st = ((row.get(key) or {}).get(col) or {}).get("status_text")
+    return "" if st in (None, "ok") else " (!)"
+
+
 def _write_summary(out, res):
+    cols = res.get("theory_columns") or [n for n, _ in THEORY_COLUMNS]
+    args = res.get("theory_column_arguments") or {}
     lines = ["# DSMC validation summary", "",
              f"d = {res['dimension']}, N = {res['particles']} per run, {res['runs']} runs per "
              f"point, seed {res['seed']}, wall {res['wall_time_s']:.0f} s; theory "
              f"{'available' if res['theory_available'] else 'not available'}.", "",
-             "## Homogeneous cooling state", "",
-             "| m1/m2 | alpha | gamma DSMC | gamma th. (c) | gamma th. (M) | c1 DSMC | c1 th. | "
-             "c2 DSMC | c2 th. | zeta* DSMC | zeta* th. (c) | zeta* th. (M) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for r in res["hcs"]:
-        lines.append(
-            f"| {r['mass_ratio']:g} | {r['alpha']:g} | {_fmt(r['gamma'], r['gamma_err'])} | "
-            f"{_fmt(_th(r, 'theory_cumulants', 'gamma'))} | {_fmt(_th(r, 'theory_maxwellian', 'gamma'))} | "
-            f"{_fmt(r['c1'], r['c1_err'])} | {_fmt(_th(r, 'theory_cumulants', 'c1'))} | "
-            f"{_fmt(r['c2'], r['c2_err'])} | {_fmt(_th(r, 'theory_cumulants', 'c2'))} | "
-            f"{_fmt(r['zeta_star'], r['zeta_star_err'])} | "
-            f"{_fmt(_th(r, 'theory_cumulants', 'zeta_star'))} | "
-            f"{_fmt(_th(r, 'theory_maxwellian', 'zeta_star'))} |")
+             "Theory columns (granmix.evaluate arguments): "
+             + "; ".join(f"{c}: {args.get(c, '?')}" for c in cols)
+             + ".  (!): the theory point carries a status flag (granmix.evaluate status_text).", "",
+             "## Homogeneous cooling state", ""]
+    hcols = _hcs_plot_columns(cols)
+    for q in HCS_QUANTITIES:
+        lines += [f"### {q}", "", "| m1/m2 | alpha | DSMC | " + " | ".join(hcols) + " |",
+                  "|" + "---|" * (3 + len(hcols))]
+        for r in res["hcs"]:
+            lines.append(f"| {r['mass_ratio']:g} | {r['alpha']:g} | {_fmt(r[q], r[q + '_err'])} | "
+                         + " | ".join(_fmt(_th(r, c, q)) + _flag(r, c) for c in hcols) + " |")
+        lines.append("")
     if res["transport"]:
-        lines += ["", "## Transport (tracer D at x1 -> 0; eta at the campaign x1; "
-                  "units m2 = sigma2 = n = T = 1)", "",
-                  "| m1/m2 | alpha | D DSMC (MSD) | D DSMC (GK) | D th. (c) | D th. (M) | eta DSMC | "
-                  "eta th. (c) | eta th. (M) |", "|---|---|---|---|---|---|---|---|---|"]
+        lines += ["## Tracer D (x1 -> 0) and eta (campaign x1); units m2 = sigma2 = n = T = 1", "",
+                  "| m1/m2 | alpha | D DSMC (MSD) | D DSMC (GK) | " +
+                  " | ".join(f"D {c}" for c in cols) + " |", "|" + "---|" * (4 + len(cols))]
         for r in res["transport"]:
             lines.append(
                 f"| {r['mass_ratio']:g} | {r['alpha']:g} | {_fmt(r['D'], r['D_err'])} | "
                 f"{_fmt(r['D_gk'], r['D_gk_err'])} | "
-                f"{_fmt(r.get('theory_D_cumulants'))} | {_fmt(r.get('theory_D_maxwellian'))} | "
-                f"{_fmt(r['eta'], r['eta_err'])} | {_fmt(r.get('theory_eta_cumulants'))} | "
-                f"{_fmt(r.get('theory_eta_maxwellian'))} |")
+                + " | ".join(_fmt((r.get("theory_D") or {}).get(c)) + _flag(r, c, status_key="theory_status_D")
+                             for c in cols) + " |")
+        lines += ["", "| m1/m2 | alpha | eta DSMC | " + " | ".join(f"eta {c}" for c in cols) + " |",
+                  "|" + "---|" * (3 + len(cols))]
+        for r in res["transport"]:
+            lines.append(
+                f"| {r['mass_ratio']:g} | {r['alpha']:g} | {_fmt(r['eta'], r['eta_err'])} | "
+                + " | ".join(_fmt((r.get("theory_eta") or {}).get(c))
+                             + _flag(r, c, status_key="theory_status_eta") for c in cols) + " |")
+        lines.append("")
+    if res.get("ce_transport"):
+        from .transport import TRANSPORT_NAMES
+
+        lines += ["## All Navier-Stokes coefficients (measure_transport, campaign x1)", "",
+                  "| m1/m2 | alpha | coefficient | DSMC | " + " | ".join(cols) + " |",
+                  "|" + "---|" * (4 + len(cols))]
+        for r in res["ce_transport"]:
+            for q in TRANSPORT_NAMES:
+                lines.append(f"| {r['mass_ratio']:g} | {r['alpha']:g} | {q} | "
+                             f"{r[q]:.4g} ± {r[q + '_err']:.2g} | "
+                             + " | ".join(_fmt(_th(r, c, q)) + _flag(r, c) for c in cols) + " |")
     (out / "summary.md").write_text("\n".join(lines) + "\n")
 
 
