@@ -92,6 +92,18 @@ def a0_quadratic(e):
     :math:`c_1 = \tfrac{\zeta^*}{2}p_1 - hp_0 - g_ws_1`, :math:`c_2 = -hp_1`.
     A real longitudinal mode crosses zero where :math:`Q(K) = c_0 + c_1K + c_2K^2` does
     (GMD06 Sec. V), so that threshold is the root of a quadratic.
+
+    Examples
+    --------
+    Against the determinant of :func:`~granmix.analyses.stability.characteristic_coefficients`:
+
+    >>> from granmix.analyses.stability import LongitudinalEntries, characteristic_coefficients
+    >>> e = LongitudinalEntries(0.03, 0.2, 2/3, 5/3, 0.2, 0.5, 0.01, -0.2, -0.1, 0.6, 0.3, 0.05, 0.5, 0.2, 0.4)
+    >>> c0, c1, c2 = a0_quadratic(e)
+    >>> k = 0.7
+    >>> K = k * k
+    >>> bool(abs(K * K * (c0 + c1 * K + c2 * K * K) - characteristic_coefficients(k, e)[3]) < 1e-15)
+    True
     """
     a = e.a
     b = e.b
