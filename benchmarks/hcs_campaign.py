@@ -121,7 +121,7 @@ def table(out: Path):
              f"{r0['transient']:g}, measurement {r0['duration']:g} (scaled time s) per state; "
              f"total wall {wall:.0f} s for {len(rows)} states.", ""]
     for q in QUANTITIES:
-        lines += [f"#### {q}", "", "| mu | alpha | DSMC | " + " | ".join(cols) + " |",
+        lines += [f"### {q}", "", "| mu | alpha | DSMC | " + " | ".join(cols) + " |",
                   "|---|---|---|" + "---|" * len(cols)]
         for i, r in enumerate(rows):
             cells = []
@@ -133,7 +133,7 @@ def table(out: Path):
                          + " | ".join(cells) + " |")
         lines.append("")
     # summary: deviation from DSMC per column
-    lines += ["#### Summary: |theory - DSMC| / DSMC error (mean / worst over the states); for gamma and "
+    lines += ["### Summary: |theory - DSMC| / DSMC error (mean / worst over the states); for gamma and "
               "zeta* also the relative deviation in % (mean / worst)", "",
               "| column | " + " | ".join(QUANTITIES) + " | gamma % | zeta* % |",
               "|---|" + "---|" * (len(QUANTITIES) + 2)]
