@@ -7,7 +7,10 @@ from typer.testing import CliRunner
 
 from granmix.dsmc.cli import THEORY_COLUMNS, app, run_validation, theory_columns, validate_command
 
-runner = CliRunner()
+try:    # click < 8.2 mixes stderr into the output unless told not to (8.2 always separates them)
+    runner = CliRunner(mix_stderr=False)
+except TypeError:
+    runner = CliRunner()
 SMALL = ["--particles", "400", "--runs", "1", "--transient", "1", "--duration", "4",
          "--workers", "1"]
 
