@@ -423,11 +423,9 @@ def _inputs_valid(inp):
     return True
 
 
-@numba.njit(**_JIT_BATCH)
-def point_gmd06(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T, d, hcs_order, equip):
-    """One state point of the GMD06 scheme with GMD06's HCS from scalars: a new array in the
-    order of :data:`POINT_OUTPUTS` (``[status, outputs...]``).  Invalid inputs give NaN outputs
-    and status ``invalid_input`` (never an exception)."""
+@stage
+def _point_inputs(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T):
+    """The scalars of a point call as the input vector of :func:`_point` (``INPUT_NAMES`` order)."""
     inp = np.empty(10)
     inp[0] = mass_ratio
     inp[1] = size_ratio
@@ -439,18 +437,38 @@ def point_gmd06(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma
     inp[7] = sigma2
     inp[8] = n
     inp[9] = T
+    return inp
+
+
+@stage
+def _point_result(code, out):
+    """``[status, outputs...]`` (:data:`POINT_OUTPUTS`) of a point call."""
     res = np.empty(_N_OUT + 1)
-    out = np.empty(_N_OUT)
-    if _inputs_valid(inp):
-        code = _point_gmd06(inp, d, hcs_order, equip, out)
-    else:
-        code = st.INVALID_INPUT
-        for k in range(_N_OUT):
-            out[k] = math.nan
     res[0] = code
     for k in range(_N_OUT):
         res[k + 1] = out[k]
     return res
+
+
+@stage
+def _invalid_point(out):
+    for k in range(_N_OUT):
+        out[k] = math.nan
+    return st.INVALID_INPUT
+
+
+@numba.njit(**_JIT_BATCH)
+def point_gmd06(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T, d, hcs_order, equip):
+    """One state point of the GMD06 scheme with GMD06's HCS from scalars: a new array in the
+    order of :data:`POINT_OUTPUTS` (``[status, outputs...]``).  Invalid inputs give NaN outputs
+    and status ``invalid_input`` (never an exception)."""
+    inp = _point_inputs(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T)
+    out = np.empty(_N_OUT)
+    if _inputs_valid(inp):
+        code = _point_gmd06(inp, d, hcs_order, equip, out)
+    else:
+        code = _invalid_point(out)
+    return _point_result(code, out)
 
 
 @numba.njit(**_JIT_BATCH)
@@ -458,29 +476,13 @@ def point_general(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sig
                   closure, equip, cf, ws):
     """:func:`point_gmd06` for any approximation (the Sonine solver with the table ``cf`` and
     the work arrays ``ws`` of :func:`solver_arrays`; ``ws`` is overwritten)."""
-    inp = np.empty(10)
-    inp[0] = mass_ratio
-    inp[1] = size_ratio
-    inp[2] = x1
-    inp[3] = alpha11
-    inp[4] = alpha22
-    inp[5] = alpha12
-    inp[6] = m2
-    inp[7] = sigma2
-    inp[8] = n
-    inp[9] = T
-    res = np.empty(_N_OUT + 1)
+    inp = _point_inputs(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T)
     out = np.empty(_N_OUT)
     if _inputs_valid(inp):
         code = _point(inp, d, sonine, hcs_order, closure, equip, cf, ws, out)
     else:
-        code = st.INVALID_INPUT
-        for k in range(_N_OUT):
-            out[k] = math.nan
-    res[0] = code
-    for k in range(_N_OUT):
-        res[k + 1] = out[k]
-    return res
+        code = _invalid_point(out)
+    return _point_result(code, out)
 
 
 _POINT_FUNCTIONS: dict = {}

@@ -132,15 +132,25 @@ def _check_common(mass_ratio, size_ratio, x1, alpha, alpha11, alpha22, alpha12, 
     return p
 
 
+# the state options of the single-state commands (hcs, transport), declared once
+MassRatio = Annotated[float, typer.Option("--mass-ratio", help="m1/m2 in (0, inf)")]
+SizeRatio = Annotated[float, typer.Option("--size-ratio", help="sigma1/sigma2 in (0, inf)")]
+MoleFraction = Annotated[float, typer.Option("--x1", help="mole fraction of species 1 in (0, 1)")]
+Alpha = Annotated[Optional[float], typer.Option("--alpha", help="common restitution coefficient in (0, 1]")]
+Alpha11 = Annotated[Optional[float], typer.Option("--alpha11", help="restitution 1-1 (with --alpha22/12)")]
+Alpha22 = Annotated[Optional[float], typer.Option("--alpha22", help="restitution 2-2")]
+Alpha12 = Annotated[Optional[float], typer.Option("--alpha12", help="restitution 1-2")]
+
+
 @app.command("hcs")
 def hcs(
-    mass_ratio: Annotated[float, typer.Option("--mass-ratio", help="m1/m2 in (0, inf)")],
-    size_ratio: Annotated[float, typer.Option("--size-ratio", help="sigma1/sigma2 in (0, inf)")],
-    x1: Annotated[float, typer.Option("--x1", help="mole fraction of species 1 in (0, 1)")],
-    alpha: Annotated[Optional[float], typer.Option("--alpha", help="common restitution coefficient in (0, 1]")] = None,
-    alpha11: Annotated[Optional[float], typer.Option("--alpha11", help="restitution 1-1 (with --alpha22/12)")] = None,
-    alpha22: Annotated[Optional[float], typer.Option("--alpha22", help="restitution 2-2")] = None,
-    alpha12: Annotated[Optional[float], typer.Option("--alpha12", help="restitution 1-2")] = None,
+    mass_ratio: MassRatio,
+    size_ratio: SizeRatio,
+    x1: MoleFraction,
+    alpha: Alpha = None,
+    alpha11: Alpha11 = None,
+    alpha22: Alpha22 = None,
+    alpha12: Alpha12 = None,
     dimension: Annotated[int, typer.Option("--dimension", help="2 (disks) or 3 (spheres)")] = 3,
     particles: Annotated[int, typer.Option("--particles", help="particles per run")] = 20000,
     runs: Annotated[int, typer.Option("--runs", help="independent runs (parallel)")] = 4,
@@ -221,13 +231,13 @@ def hcs(
 
 @app.command("transport")
 def transport(
-    mass_ratio: Annotated[float, typer.Option("--mass-ratio", help="m1/m2 in (0, inf)")],
-    size_ratio: Annotated[float, typer.Option("--size-ratio", help="sigma1/sigma2 in (0, inf)")],
-    x1: Annotated[float, typer.Option("--x1", help="mole fraction of species 1 in (0, 1)")],
-    alpha: Annotated[Optional[float], typer.Option("--alpha", help="common restitution coefficient in (0, 1]")] = None,
-    alpha11: Annotated[Optional[float], typer.Option("--alpha11", help="restitution 1-1 (with --alpha22/12)")] = None,
-    alpha22: Annotated[Optional[float], typer.Option("--alpha22", help="restitution 2-2")] = None,
-    alpha12: Annotated[Optional[float], typer.Option("--alpha12", help="restitution 1-2")] = None,
+    mass_ratio: MassRatio,
+    size_ratio: SizeRatio,
+    x1: MoleFraction,
+    alpha: Alpha = None,
+    alpha11: Alpha11 = None,
+    alpha22: Alpha22 = None,
+    alpha12: Alpha12 = None,
     dimension: Annotated[int, typer.Option("--dimension", help="2 (disks) or 3 (spheres)")] = 3,
     particles: Annotated[int, typer.Option("--particles", help="particles per run")] = 20000,
     runs: Annotated[int, typer.Option("--runs", help="independent runs (parallel)")] = 4,
