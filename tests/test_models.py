@@ -98,6 +98,22 @@ def test_cli_model_options(capsys):
     assert json.loads(out2)["outputs"] == data["outputs"]
     for extra, fragment in ((["--hcs-order", "0", "--cumulants"], "--cumulants contradicts --hcs-order=0"),
                             (["--sonine-order", "41"], "invalid --sonine-order=41: must be an integer in [1, 40]"),
-                            (["--model", "nope"], "invalid --model='nope'")):
+                            (["--model", "nope"], "invalid --model='nope'"),
+                            (["--truncation-error"], "--truncation-error needs --sonine-order >= 2")):
         code, out, err = run(CLI_STATE + extra, capsys)
         assert code == 2 and out == "" and err.count("\n") == 1 and fragment in err, (extra, err)
+
+
+def test_cli_truncation_error_is_the_api_estimate(capsys):
+    """coefficients --truncation-error --json: the 'truncation' object is evaluate's X_truncation."""
+    import json
+
+    import granmix
+
+    code, out, err = run(CLI_STATE + ["--sonine-order", "3", "--truncation-error"], capsys)
+    assert code == 0, err
+    data = json.loads(out)
+    r = granmix.evaluate(4, 1, 0.2, alpha=0.8, sonine_order=3, truncation_error=True)
+    for name in ("D", "eta", "kappa", "lambda_star"):
+        assert data["truncation"][name] == float(r[name + "_truncation"]), name
+    assert data["status"] == str(r["status_text"].values)
