@@ -146,3 +146,40 @@ def test_temperature_ratio_never_fails_on_the_parameter_grid(d, cumulants):
     z1, z2 = partial_cooling_rates(mixture(mu, om, x1, a11, a22, a12, d), r["gamma"].values, c1, c2, d)
     # reduced rates are O(1); at alpha = 1 both vanish, hence the absolute floor
     assert np.all(np.abs(z1 - z2) <= 1e-9 * (np.abs(z1) + np.abs(z2)) + 1e-14)
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_balance_with_shared_roots_equals_the_pair_formulas(d):
+    """hcs_balance (the form the solver iterates on: one variable t, shared roots) against the
+    pair functions it rewrites (cooling_rate_self/cross with cumulant_coefficients), over the
+    benchmark's extreme domain, in real and dual arithmetic (the x1- and gamma-derivatives)."""
+    from granmix._dual import Dual
+    from granmix.theory.hcs import cumulants_for_gamma, hcs_balance
+    from granmix.theory.parameters import with_x1
+
+    rng = np.random.default_rng(7)
+    n = 300
+    mu, om = 10 ** rng.uniform(-3, 3, n), 10 ** rng.uniform(-1, 1, n)
+    x1 = rng.uniform(1e-4, 1 - 1e-4, n)
+    a11, a22, a12 = rng.uniform(0.05, 1, (3, n))
+    gamma = 10 ** rng.uniform(-2, 2, n)
+    for i in range(n):
+        m = mixture(mu[i], om[i], x1[i], a11[i], a22[i], a12[i], d)
+        for cum in (False, True):
+            b = hcs_balance(m, gamma[i], d, cum)
+            c1, c2 = cumulants_for_gamma(m, gamma[i], d) if cum else (0.0, 0.0)
+            z1, z2 = partial_cooling_rates(m, gamma[i], c1, c2, d)
+            np.testing.assert_allclose([b.zeta1, b.zeta2, b.c1, b.c2], [z1, z2, c1, c2], rtol=1e-12, atol=1e-14)
+            scale = max(abs(z1), abs(z2))
+            assert np.sign(b.residual) == np.sign(z1 - z2) or abs(z1 - z2) < 1e-13 * scale
+            # derivatives: dual numbers against the complex step of the pair formulas
+            bd = hcs_balance(with_x1(m, Dual(x1[i], 1.0, 0.0)), Dual(gamma[i], 0.0, 1.0), d, cum)
+            h = 1e-30
+            for k, (dx, dg) in enumerate(((1j * h, 0.0), (0.0, 1j * h))):
+                mc = with_x1(m, x1[i] + dx)
+                gc = gamma[i] + dg
+                cc = cumulants_for_gamma(mc, gc, d) if cum else (0.0, 0.0)
+                zc = partial_cooling_rates(mc, gc, cc[0], cc[1], d)
+                got = [getattr(q, "d1" if k == 0 else "d2") for q in (bd.zeta1, bd.zeta2, bd.c1, bd.c2)]
+                want = [np.imag(q) / h for q in (*zc, *cc)] if cum else [np.imag(q) / h for q in zc] + [0.0, 0.0]
+                np.testing.assert_allclose(got, want, rtol=1e-11, atol=1e-13 * (1 + max(map(abs, want))))

@@ -49,6 +49,8 @@ __all__ = [
     "cumulants_from_coefficients",
     "cumulant_equation_coefficients",
     "cumulants_for_gamma",
+    "HCSBalance",
+    "hcs_balance",
     "quasielastic_temperature_ratio",
     "one_component_cumulant",
 ]
@@ -201,11 +203,19 @@ def cooling_rate_cross(p, d):
     """
     t = p.theta_i / p.theta_j
     u = 1.0 + t
-    w = p.mu_ji * (1.0 + p.alpha_ij)
     su = np.sqrt(u)
-    body = su * (1.0 - 0.5 * w * u) + ((8.0 * t + 6.0 - 3.0 * w * u) * p.c_i
-                                       - t * t * (2.0 + 3.0 * w * u) * p.c_j) / (32.0 * u * su)
-    return 4.0 * dimension_prefactor(d) / d * p.x_j * p.mu_ji * (1.0 + p.alpha_ij) / np.sqrt(p.theta_i) * body
+    w = p.mu_ji * (1.0 + p.alpha_ij)
+    body = _cooling_cross_body(t, u, su, 1.0 / su, w, p.c_i, p.c_j)
+    return 4.0 * dimension_prefactor(d) / d * p.x_j * w / np.sqrt(p.theta_i) * body
+
+
+@jitable
+def _cooling_cross_body(t, u, su, isu, w, ci, cj):
+    # the braces of cooling_rate_cross: sqrt(u)(1 - wu/2) + u^-3/2 [(8t + 6 - 3wu)c_i - t^2(2 + 3wu)c_j]/32,
+    # given su = sqrt(u) and isu = 1/sqrt(u)
+    wu = w * u
+    return su * (1.0 - 0.5 * wu) + ((8.0 * t + 6.0 - 3.0 * wu) * ci
+                                    - t * t * (2.0 + 3.0 * wu) * cj) * (isu * isu * isu) / 32.0
 
 
 @jitable
@@ -391,13 +401,11 @@ def _cumulant_self(alpha, d):
 
 
 @jitable
-def _cumulant_cross(t, w, d):
-    # (E0, E1, E2): cross part, E0 + E1 c_i + E2 c_j (factor x_j theta_j^-5/2)
-    u = 1.0 + t
+def _cumulant_cross_scaled(t, u, isu, w, d):
+    # t^(5/2) (E0, E1, E2) of _cumulant_cross, given u = 1 + t and isu = 1/sqrt(u)
     wu = w * u
-    st = np.sqrt(t)
-    su = np.sqrt(u)
-    e0 = w * (wu - 2.0) * (2.0 * wu * wu - 4.0 * wu + 1.0) / (t * t * st * su)
+    isu5 = isu * isu * isu * isu * isu
+    e0 = w * (wu - 2.0) * (2.0 * wu * wu - 4.0 * wu + 1.0) * isu
     nn = (
         30.0 * wu**3
         - 24.0 * wu * wu * (4.0 * t + 5.0)
@@ -406,9 +414,18 @@ def _cumulant_cross(t, w, d):
         - 4.0 * d * wu * u * u * (2.0 * t - 1.0)
         - 8.0 * d * u * u
     )
-    e1 = w * nn / (16.0 * t * t * st * u * u * su)
-    e2 = 3.0 * w * (10.0 * wu**3 - 8.0 * wu * wu - 3.0 * wu - 2.0) / (16.0 * st * u * u * su)
+    e1 = w * nn * isu5 / 16.0
+    e2 = 3.0 * w * (10.0 * wu**3 - 8.0 * wu * wu - 3.0 * wu - 2.0) * t * t * isu5 / 16.0
     return e0, e1, e2
+
+
+@jitable
+def _cumulant_cross(t, w, d):
+    # (E0, E1, E2): cross part, E0 + E1 c_i + E2 c_j (factor x_j theta_j^-5/2)
+    u = 1.0 + t
+    e0, e1, e2 = _cumulant_cross_scaled(t, u, 1.0 / np.sqrt(u), w, d)
+    f = 1.0 / (t * t * np.sqrt(t))
+    return e0 * f, e1 * f, e2 * f
 
 
 class CumulantCoefficients(NamedTuple):
@@ -493,7 +510,8 @@ def cumulants_from_coefficients(k):
     (0.5, 0.25, 8.0)
     """
     det = k.B1 * k.B2 - k.C1 * k.C2
-    return (k.C1 * k.A2 - k.A1 * k.B2) / det, (k.C2 * k.A1 - k.A2 * k.B1) / det, det
+    r = 1.0 / det
+    return (k.C1 * k.A2 - k.A1 * k.B2) * r, (k.C2 * k.A1 - k.A2 * k.B1) * r, det
 
 
 @jitable
@@ -584,6 +602,119 @@ def cumulants_for_gamma(m, gamma, d):
     """
     c1, c2, _ = cumulants_from_coefficients(cumulant_equation_coefficients(m, gamma, d))
     return c1, c2
+
+
+class HCSBalance(NamedTuple):
+    r"""The energy balance of the HCS at a trial :math:`\gamma` (:func:`hcs_balance`); all
+    fields dimensionless."""
+
+    residual: float
+    r""":math:`(\zeta_1^* - \zeta_2^*)/[(P_d/d)\,\theta_2^{-1/2}]`: the sign and root of
+    :math:`\zeta_1^* - \zeta_2^*`."""
+    zeta1: float
+    r""":math:`\zeta_1^*`."""
+    zeta2: float
+    r""":math:`\zeta_2^*`."""
+    gamma1: float
+    r""":math:`T_1/T`."""
+    gamma2: float
+    r""":math:`T_2/T`."""
+    c1: float
+    """Fourth cumulant of species 1 (0 without cumulants)."""
+    c2: float
+    """Fourth cumulant of species 2."""
+
+
+@jitable
+def hcs_balance(m, gamma, d, cumulants):
+    r"""Partial cooling rates and cumulants at a trial :math:`\gamma`, with shared roots.
+
+    The same equations as :func:`partial_cooling_rates` with :func:`cumulants_for_gamma`
+    (GMD06 Eq. (A2), erratum E1; the cumulant equations of ``docs/theory.md`` Sec. 2),
+    written in the one variable they depend on, :math:`t = \theta_1/\theta_2 =
+    \mu_{12}/(\mu_{21}\gamma)`: with :math:`u = 1+t`, the pair :math:`(2, 1)` has
+    :math:`t' = 1/t`, :math:`u' = u/t`, :math:`\sqrt{u'} = \sqrt u/\sqrt t`, and
+    :math:`\theta_1^{-1/2} = \theta_2^{-1/2}t^{-1/2}`.  The cumulant equation of species
+    :math:`i` is divided by :math:`\theta_i^{-5/2}` (its solution is unchanged), and
+
+    .. math::
+
+        \zeta_1^* = \frac{P_d}{d}\theta_2^{-1/2}t^{-1/2}Z_1,\quad
+        \zeta_2^* = \frac{P_d}{d}\theta_2^{-1/2}Z_2,\quad
+        Z_i = \sqrt2\,x_is_{ii}(1-\alpha_{ii}^2)\Big(1+\frac{3c_i}{32}\Big)
+        + 4x_jw_{ij}\Big\{u^{1/2}\Big(1-\frac{w_{ij}u}{2}\Big)
+        + \frac{u^{-3/2}}{32}\big[(8t+6-3w_{ij}u)c_i - t^2(2+3w_{ij}u)c_j\big]\Big\}
+
+    (:math:`t, u` of the pair :math:`(i, j)`), so that one evaluation costs three square roots
+    and four divisions, against about a dozen and twenty for the pair functions.  This is what
+    the temperature-ratio solver iterates on; ``residual`` = :math:`t^{-1/2}Z_1 - Z_2` has the
+    sign and the root of :math:`\zeta_1^*-\zeta_2^*`.
+
+    Parameters
+    ----------
+    m : Mixture
+        The mixture (:func:`~granmix.theory.parameters.mixture`; its ``x1`` may be a dual
+        number).
+    gamma : array_like
+        Trial :math:`T_1/T_2`, dimensionless, > 0 (real or dual).
+    d : int or float
+        Spatial dimension.
+    cumulants : bool
+        Solve the linearized cumulant equations at this :math:`\gamma` (else :math:`c_i = 0`).
+
+    Returns
+    -------
+    HCSBalance
+
+    References
+    ----------
+    GMD06 Eqs. (A2), (2.11a); ``docs/theory.md``, Sec. 2.
+
+    Examples
+    --------
+    >>> from granmix.theory.parameters import mixture
+    >>> m = mixture(4.0, 1.5, 0.3, 0.8, 0.9, 0.7, 3)
+    >>> b = hcs_balance(m, 1.7, 3, True)
+    >>> c1, c2 = cumulants_for_gamma(m, 1.7, 3)
+    >>> z1, z2 = partial_cooling_rates(m, 1.7, c1, c2, 3)
+    >>> bool(abs(b.zeta1 - z1) < 1e-15 and abs(b.zeta2 - z2) < 1e-15 and abs(b.c1 - c1) < 1e-15)
+    True
+    """
+    x1 = m.x1
+    x2 = m.x2
+    w12 = m.mu21 * (1.0 + m.alpha12)
+    w21 = m.mu12 * (1.0 + m.alpha12)
+    t = m.mu12 / (m.mu21 * gamma)  # theta1/theta2
+    u = 1.0 + t
+    st = np.sqrt(t)
+    su = np.sqrt(u)
+    r = 1.0 / (st * su)
+    ist = su * r   # t^-1/2
+    isu = st * r   # u^-1/2
+    tp = ist * ist  # the pair (2, 1): t' = 1/t, u' = u/t
+    up = u * tp
+    sup = su * ist
+    isup = st * isu
+    xs1 = x1 * m.s11
+    xs2 = x2 * m.s22
+    zero = t * 0.0 + x1 * 0.0
+    c1 = zero
+    c2 = zero
+    if cumulants:
+        a11, b11 = _cumulant_self(m.alpha11, d)
+        a22, b22 = _cumulant_self(m.alpha22, d)
+        e0, e1, e2 = _cumulant_cross_scaled(t, u, isu, w12, d)
+        h0, h1, h2 = _cumulant_cross_scaled(tp, up, isup, w21, d)
+        c1, c2, _ = cumulants_from_coefficients(CumulantCoefficients(
+            xs1 * a11 + x2 * e0, xs1 * b11 + x2 * e1, x2 * e2, xs2 * a22 + x1 * h0, xs2 * b22 + x1 * h1, x1 * h2))
+    sq2 = 1.4142135623730951
+    z1 = (sq2 * xs1 * (1.0 - m.alpha11 * m.alpha11) * (1.0 + 3.0 * c1 / 32.0)
+          + 4.0 * x2 * w12 * _cooling_cross_body(t, u, su, isu, w12, c1, c2))
+    z2 = (sq2 * xs2 * (1.0 - m.alpha22 * m.alpha22) * (1.0 + 3.0 * c2 / 32.0)
+          + 4.0 * x1 * w21 * _cooling_cross_body(tp, up, sup, isup, w21, c2, c1))
+    g2 = 1.0 / (1.0 + x1 * (gamma - 1.0))
+    scale = dimension_prefactor(d) / d * np.sqrt(m.mu12 * g2)  # (P_d/d) theta2^-1/2
+    return HCSBalance(z1 * ist - z2, scale * ist * z1, scale * z2, gamma * g2, g2, c1, c2)
 
 
 @jitable

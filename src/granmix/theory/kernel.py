@@ -48,16 +48,8 @@ from .collision import (
     viscosity_frequency_cross,
     viscosity_frequency_self,
 )
-from .hcs import (
-    cooling_rates,
-    cumulant_coefficients,
-    cumulants_from_coefficients,
-    hcs_pair,
-    species_temperature_ratios,
-    temperature_ratio_condition,
-    theta_parameters,
-)
-from .parameters import species_pair, swapped, with_x1
+from .hcs import hcs_balance, hcs_pair, temperature_ratio_condition
+from .parameters import swapped, with_x1
 from .sonine.hcs import NEGATIVE_FRACTION_TOL, SONINE_COEFFICIENT_MAX, negative_fraction, solve_hcs_order
 from .sonine.transport import SCHEME_GMD06, SCHEME_ORDER, TRANSPORT_OUTPUTS, solve_transport
 from .records import (
@@ -111,22 +103,6 @@ _NAN = math.nan
 # ---------------------------------------------------------------------------------------
 
 
-@jitable
-def _hcs_values(m, gamma, d, cum):
-    """(zeta1, zeta2, gamma1, gamma2, c1, c2, cumulant det) at a (possibly complex) gamma and
-    mixture ``m`` (whose x1 may be complex: :func:`~granmix.theory.parameters.with_x1`)."""
-    g1, g2 = species_temperature_ratios(gamma, m.x1)
-    t1, t2 = theta_parameters(g1, g2, m.mu12, m.mu21)
-    zero = gamma * 0.0 + m.x1 * 0.0
-    c1 = zero
-    c2 = zero
-    det = zero + 1.0
-    if cum:
-        c1, c2, det = cumulants_from_coefficients(cumulant_coefficients(species_pair(m, t1, t2, zero, zero), d))
-    z1, z2 = cooling_rates(species_pair(m, t1, t2, c1, c2), d)
-    return z1, z2, g1, g2, c1, c2, det
-
-
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
 def _residual(s, m, d, cum):
     """Sign-faithful residual of zeta1* = zeta2* at gamma = exp(s).
@@ -137,8 +113,7 @@ def _residual(s, m, d, cum):
     gamma = math.exp(s)
     if not cum:
         return temperature_ratio_condition(m, gamma)
-    z1, z2, _, _, _, _, _ = _hcs_values(m, gamma, d, True)
-    return z1 - z2
+    return hcs_balance(m, gamma, d, True).residual
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
@@ -239,8 +214,8 @@ def _residual_slope(s, m, d, cum):
     if not cum:
         f = temperature_ratio_condition(m, gd)
         return f.v, f.d2
-    z1, z2, _, _, _, _, _ = _hcs_values(m, gd, d, True)
-    return z1.v - z2.v, z1.d2 - z2.d2
+    f = hcs_balance(m, gd, d, True).residual
+    return f.v, f.d2
 
 
 _NEWTON_MAXIT = 40
@@ -315,26 +290,26 @@ def hcs_state(m, gamma, d, hcs_order, equipartition):
     cum = hcs_order >= 1
     x1 = m.x1
     x2 = m.x2
-    b = _hcs_values(with_x1(m, Dual(x1, 1.0, 0.0)), Dual(gamma, 0.0, 1.0), d, cum)
-    z1 = b[0]
-    z2 = b[1]
+    b = hcs_balance(with_x1(m, Dual(x1, 1.0, 0.0)), Dual(gamma, 0.0, 1.0), d, cum)
+    z1 = b.zeta1
+    z2 = b.zeta2
     if equipartition:
         dgamma = 0.0
         zeta = x1 * z1.v + x2 * z2.v
         dzeta = (z1.v - z2.v) + (x1 * z1.d1 + x2 * z2.d1)
-        dg1 = b[2].d1
-        dg2 = b[3].d1
-        dc1 = b[4].d1
-        dc2 = b[5].d1
+        dg1 = b.gamma1.d1
+        dg2 = b.gamma2.d1
+        dc1 = b.c1.d1
+        dc2 = b.c2.d1
     else:
         dgamma = -(z1.d1 - z2.d1) / (z1.d2 - z2.d2)
         zeta = z1.v
         dzeta = z1.d1 + dgamma * z1.d2
-        dg1 = b[2].d1 + dgamma * b[2].d2
-        dg2 = b[3].d1 + dgamma * b[3].d2
-        dc1 = b[4].d1 + dgamma * b[4].d2
-        dc2 = b[5].d1 + dgamma * b[5].d2
-    return HCSState(gamma, b[2].v, b[3].v, zeta, b[4].v, b[5].v, dgamma, dg1, dg2, dzeta,
+        dg1 = b.gamma1.d1 + dgamma * b.gamma1.d2
+        dg2 = b.gamma2.d1 + dgamma * b.gamma2.d2
+        dc1 = b.c1.d1 + dgamma * b.c1.d2
+        dc2 = b.c2.d1 + dgamma * b.c2.d2
+    return HCSState(gamma, b.gamma1.v, b.gamma2.v, zeta, b.c1.v, b.c2.v, dgamma, dg1, dg2, dzeta,
                     dc1, dc2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
