@@ -162,7 +162,9 @@ def evaluate(
     data_vars = {}
     code_arr = code.reshape(shape)
     data_vars["status"] = (dims, code_arr, st.flag_attrs())
-    data_vars["status_text"] = (dims, st.describe(code_arr), dict(_STATUS_TEXT_ATTRS))
+    # an object array of str: as a Variable built directly, xarray does not convert it (element by element
+    # through pandas, about 0.1 s per million points) into the same object array
+    data_vars["status_text"] = xr.Variable(dims, st.describe(code_arr), dict(_STATUS_TEXT_ATTRS), fastpath=True)
     for k, name in enumerate(_kernel.OUTPUTS):
         data_vars[name] = (dims, out[:, k].reshape(shape), _output_attrs(name, approx))
     for name, values in extra.items():

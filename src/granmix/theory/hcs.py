@@ -44,6 +44,7 @@ __all__ = [
     "hcs_pair",
     "partial_cooling_rates",
     "temperature_ratio_condition",
+    "maxwellian_condition_coefficients",
     "CumulantCoefficients",
     "cumulant_coefficients",
     "cumulants_from_coefficients",
@@ -377,6 +378,47 @@ def temperature_ratio_condition(m, gamma):
     >>> abs(float(temperature_ratio_condition(mixture(1.0, 1.0, 0.3, 0.7, 0.7, 0.7, 3), 1.0))) < 1e-15
     True
     """
+    s1, s2, a0, b0, c0 = maxwellian_condition_coefficients(m)
+    return (1.4142135623730951 * (s1 * np.sqrt(m.mu21 * gamma) - s2)
+            + 4.0 * (1.0 + m.alpha12) * np.sqrt(m.mu21 * gamma + m.mu12) * (a0 + b0 / gamma + c0 * gamma))
+
+
+@jitable
+def maxwellian_condition_coefficients(m):
+    r"""The :math:`\gamma`-independent coefficients of :func:`temperature_ratio_condition`.
+
+    .. math::
+
+        G(\gamma) = \sqrt2\,\big(s_1\sqrt{\mu_{21}\gamma} - s_2\big)
+        + 4(1+\alpha_{12})\sqrt{\mu_{21}\gamma+\mu_{12}}\,\Big(a_0 + \frac{b_0}{\gamma} + c_0\gamma\Big),
+
+    :math:`s_1 = x_1s_{11}(1-\alpha_{11}^2)`, :math:`s_2 = x_2s_{22}\sqrt{\mu_{12}}(1-\alpha_{22}^2)`,
+    :math:`a_0 = x_2\mu_{21}(1-w_{12}/2) - x_1\mu_{12}(1-w_{21}/2)`,
+    :math:`b_0 = -x_2\mu_{21}w_{12}\mu/2 < 0`, :math:`c_0 = x_1\mu_{12}w_{21}/(2\mu) > 0`
+    (the bracket of :func:`temperature_ratio_condition` expanded in powers of :math:`\gamma`).
+
+    Parameters
+    ----------
+    m : Mixture
+        The mixture (:func:`~granmix.theory.parameters.mixture`).
+
+    Returns
+    -------
+    s1, s2, a0, b0, c0 : ndarray
+        Dimensionless.
+
+    References
+    ----------
+    GMD06 Eq. (A2).
+
+    Examples
+    --------
+    >>> from granmix.theory.parameters import mixture
+    >>> m = mixture(2.0, 1.0, 0.3, 0.7, 0.8, 0.9, 3)
+    >>> s1, s2, a0, b0, c0 = maxwellian_condition_coefficients(m)
+    >>> bool(b0 < 0 < c0)
+    True
+    """
     x1 = m.x1
     x2 = m.x2
     mu12 = m.mu12
@@ -384,11 +426,11 @@ def temperature_ratio_condition(m, gamma):
     mu = mu12 / mu21
     w12 = mu21 * (1.0 + m.alpha12)
     w21 = mu12 * (1.0 + m.alpha12)
-    sq2 = 1.4142135623730951
-    self_part = sq2 * (x1 * m.s11 * np.sqrt(mu21 * gamma) * (1.0 - m.alpha11 * m.alpha11)
-                       - x2 * m.s22 * np.sqrt(mu12) * (1.0 - m.alpha22 * m.alpha22))
-    cross = x2 * mu21 * (1.0 - 0.5 * w12 * (1.0 + mu / gamma)) - x1 * mu12 * (1.0 - 0.5 * w21 * (1.0 + gamma / mu))
-    return self_part + 4.0 * (1.0 + m.alpha12) * np.sqrt(mu21 * gamma + mu12) * cross
+    return (x1 * m.s11 * (1.0 - m.alpha11 * m.alpha11),
+            x2 * m.s22 * np.sqrt(mu12) * (1.0 - m.alpha22 * m.alpha22),
+            x2 * mu21 * (1.0 - 0.5 * w12) - x1 * mu12 * (1.0 - 0.5 * w21),
+            -0.5 * x2 * mu21 * w12 * mu,
+            0.5 * x1 * mu12 * w21 / mu)
 
 
 @jitable

@@ -48,7 +48,7 @@ from .collision import (
     viscosity_frequency_cross,
     viscosity_frequency_self,
 )
-from .hcs import hcs_balance, hcs_pair, temperature_ratio_condition
+from .hcs import hcs_balance, hcs_pair, maxwellian_condition_coefficients, temperature_ratio_condition
 from .parameters import swapped, with_x1
 from .sonine.hcs import NEGATIVE_FRACTION_TOL, SONINE_COEFFICIENT_MAX, negative_fraction, solve_hcs_order
 from .sonine.transport import SCHEME_GMD06, SCHEME_ORDER, TRANSPORT_OUTPUTS, solve_transport
@@ -221,8 +221,9 @@ def _residual_slope(s, m, d, cum):
 _NEWTON_MAXIT = 40
 _NEWTON_MAXSTEP = 2.0     # largest Newton step in ln(gamma)
 _NEWTON_STEPTOL = 1e-11   # converged when a step is below this (relative to max(1, |s|))
-_START_STEPTOL = 1e-3     # the Maxwellian root as the start of the cumulant solve only: its error, ~ (1e-3)^2, is
-                          # removed by the cumulant Newton iteration, so more digits of the start buy nothing
+_START_STEPTOL = 0.1      # the Maxwellian root as the start of the cumulant solve only: its error, ~ 0.1^2, is
+                          # below the distance to the cumulant root (median 0.02, 10 % above 0.1 on the benchmark
+                          # domain), so more digits of the start buy nothing
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
@@ -272,6 +273,91 @@ def _newton_log_gamma(s0, m, d, cum, steptol):
     return math.nan, False
 
 
+_START_PASSES = 2  # fixed-point passes of _maxwellian_start
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _maxwellian_start(m):
+    r"""Start value of the Newton iteration in s = ln(gamma): the root of the Maxwellian condition
+    with its self-collision part frozen.
+
+    With :func:`~granmix.theory.hcs.maxwellian_condition_coefficients`, :math:`\gamma G(\gamma)
+    /[4(1+\alpha_{12})\sqrt{\mu_{21}\gamma+\mu_{12}}] = c_0\gamma^2 + (a_0 + S)\gamma + b_0`,
+    :math:`S` the self part over :math:`4(1+\alpha_{12})\sqrt{\mu_{21}\gamma+\mu_{12}}`; with
+    :math:`S` held at the previous estimate (0 at first) the quadratic has one positive root
+    (:math:`b_0 < 0 < c_0`); ``_START_PASSES`` updates of :math:`S`.  Exact when
+    :math:`\alpha_{11} = \alpha_{22} = 1`; elsewhere it saves about two Newton iterations
+    (5.9 -> 3.5 on the benchmark domain).
+    """
+    s1, s2, a0, b0, c0 = maxwellian_condition_coefficients(m)
+    a = a0
+    g = 1.0
+    for k in range(_START_PASSES + 1):
+        q = math.sqrt(a * a - 4.0 * c0 * b0)
+        g = (q - a) / (2.0 * c0) if a <= 0.0 else -2.0 * b0 / (a + q)
+        if k < _START_PASSES:
+            a = a0 + (1.4142135623730951 * (s1 * math.sqrt(m.mu21 * g) - s2)
+                      / (4.0 * (1.0 + m.alpha12) * math.sqrt(m.mu21 * g + m.mu12)))
+    s = math.log(g)
+    return s if math.isfinite(s) and abs(s) < 100.0 else 0.0
+
+
+_ROOT_STEPTOL = 1e-8     # Newton: a step below this leaves an error ~ step^2 ~ 1e-16, removed by hcs_state_at_root
+_SECANT_STEPTOL = 1e-9   # secant (order 1.6): a step of 1e-9 leaves an error ~ 1e-9 x previous step, ~ 1e-15
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _secant_log_gamma(s0, m, d):
+    """Root of the cumulant HCS condition in s = ln(gamma) from s0 (near the Maxwellian root):
+    one Newton step (a dual evaluation at s0), then secant steps (real evaluations, each about
+    a third of the cost of a dual one), with the safeguards of :func:`_newton_log_gamma`
+    (bracket, bisection when a step leaves it, steps of at most ``_NEWTON_MAXSTEP`` before
+    there is one).  Converged when a step is below ``_SECANT_STEPTOL`` (relative): the
+    iterate returned is then within about 1e-15 of the root, and :func:`hcs_state_at_root`
+    takes it the rest of the way.  Returns ``(s, ok)``; ``ok = False`` sends the caller to
+    Brent's method.
+    """
+    lo = -math.inf  # last s with a negative residual
+    hi = math.inf   # last s with a positive residual
+    f, slope = _residual_slope(s0, m, d, True)
+    s = s0
+    s_old = s0
+    f_old = f
+    for it in range(_NEWTON_MAXIT):
+        if it > 0:
+            f = _residual(s, m, d, True)
+            slope = (f - f_old) / (s - s_old)
+        if not (math.isfinite(f) and math.isfinite(slope)):
+            return math.nan, False
+        if f == 0.0:
+            return s, True
+        if f < 0.0:
+            lo = s
+        else:
+            hi = s
+        a = min(lo, hi)
+        b = max(lo, hi)
+        step = -f / slope
+        s_new = s + step
+        if slope > 0.0 and abs(step) <= _SECANT_STEPTOL * max(1.0, abs(s)):
+            return s_new, True
+        if math.isfinite(a) and math.isfinite(b):
+            if not (slope > 0.0 and a <= s_new <= b):
+                s_new = 0.5 * (a + b)
+        elif slope > 0.0:
+            s_new = s + max(-_NEWTON_MAXSTEP, min(_NEWTON_MAXSTEP, step))
+        else:
+            s_new = s - _NEWTON_MAXSTEP if f > 0.0 else s + _NEWTON_MAXSTEP
+        if s_new == s:
+            return s, True
+        if abs(s_new) > 200.0:
+            return math.nan, False
+        s_old = s
+        f_old = f
+        s = s_new
+    return math.nan, False
+
+
 # ---------------------------------------------------------------------------------------
 # stages
 # ---------------------------------------------------------------------------------------
@@ -287,10 +373,44 @@ def hcs_state(m, gamma, d, hcs_order, equipartition):
     One evaluation with :class:`~granmix._dual.Dual` arguments ``x1 + e1``, ``gamma + e2``
     gives every partial derivative along :math:`x_1` and :math:`\gamma`.
     """
+    b = hcs_balance(with_x1(m, Dual(m.x1, 1.0, 0.0)), Dual(gamma, 0.0, 1.0), d, hcs_order >= 1)
+    return _hcs_record(b, gamma, m.x1, m.x2, equipartition, 0.0)
+
+
+@stage
+def hcs_state_at_root(m, gamma, d, hcs_order):
+    r""":func:`hcs_state` at the root of :math:`\zeta_1^* = \zeta_2^*` next to ``gamma``.
+
+    ``gamma`` comes from a converged iteration (within about 1e-15 of the root): the dual
+    evaluation at ``gamma`` gives the Newton correction
+    :math:`\delta = -(\zeta_1^*-\zeta_2^*)/\partial_\gamma(\zeta_1^*-\zeta_2^*)`, and every
+    value is moved to :math:`\gamma + \delta` to first order (error :math:`O(\delta^2)`); the
+    derivative fields are those at ``gamma`` (relative error :math:`O(\delta)`).  Where
+    :math:`|\delta| > 10^{-13}\gamma` the evaluation is repeated at :math:`\gamma + \delta`.
+    One dual evaluation instead of the last Newton iteration and :func:`hcs_state`.
+    """
+    mx = with_x1(m, Dual(m.x1, 1.0, 0.0))
     cum = hcs_order >= 1
-    x1 = m.x1
-    x2 = m.x2
-    b = hcs_balance(with_x1(m, Dual(x1, 1.0, 0.0)), Dual(gamma, 0.0, 1.0), d, cum)
+    b = hcs_balance(mx, Dual(gamma, 0.0, 1.0), d, cum)
+    shift = 0.0
+    for _ in range(4):
+        f = b.zeta1 - b.zeta2
+        shift = -f.v / f.d2
+        if not (math.isfinite(shift) and gamma + shift > 0.0):
+            shift = 0.0
+            break
+        if abs(shift) <= 1e-13 * gamma:
+            break
+        gamma += shift
+        shift = 0.0
+        b = hcs_balance(mx, Dual(gamma, 0.0, 1.0), d, cum)
+    return _hcs_record(b, gamma, m.x1, m.x2, False, shift)
+
+
+@stage
+def _hcs_record(b, gamma, x1, x2, equipartition, shift):
+    """The :class:`HCSState` from the dual :class:`~granmix.theory.hcs.HCSBalance` ``b`` at
+    ``gamma`` (directions x1, gamma), the values moved by ``shift`` in gamma to first order."""
     z1 = b.zeta1
     z2 = b.zeta2
     if equipartition:
@@ -303,13 +423,14 @@ def hcs_state(m, gamma, d, hcs_order, equipartition):
         dc2 = b.c2.d1
     else:
         dgamma = -(z1.d1 - z2.d1) / (z1.d2 - z2.d2)
-        zeta = z1.v
+        zeta = z1.v + shift * z1.d2
         dzeta = z1.d1 + dgamma * z1.d2
         dg1 = b.gamma1.d1 + dgamma * b.gamma1.d2
         dg2 = b.gamma2.d1 + dgamma * b.gamma2.d2
         dc1 = b.c1.d1 + dgamma * b.c1.d2
         dc2 = b.c2.d1 + dgamma * b.c2.d2
-    return HCSState(gamma, b.gamma1.v, b.gamma2.v, zeta, b.c1.v, b.c2.v, dgamma, dg1, dg2, dzeta,
+    return HCSState(gamma + shift, b.gamma1.v + shift * b.gamma1.d2, b.gamma2.v + shift * b.gamma2.d2, zeta,
+                    b.c1.v + shift * b.c1.d2, b.c2.v + shift * b.c2.d2, dgamma, dg1, dg2, dzeta,
                     dc1, dc2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
@@ -326,21 +447,22 @@ def gmd06_hcs_stage(m, d, hcs_order, equipartition):
     """
     cum = hcs_order >= 1
     elastic = m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0
-    if equipartition or elastic:
-        gamma = 1.0
-    else:
-        s, ok = _newton_log_gamma(0.0, m, d, False, _START_STEPTOL if cum else _NEWTON_STEPTOL)
+    s = 0.0
+    if not (equipartition or elastic):
+        s, ok = _newton_log_gamma(_maxwellian_start(m), m, d, False, _START_STEPTOL if cum else _ROOT_STEPTOL)
         if not ok:
             s, ok = _solve_log_gamma(0.0, 0.25, m, d, False)
         if ok and cum:
             s_max = s
-            s, ok = _newton_log_gamma(s_max, m, d, True, _NEWTON_STEPTOL)
+            s, ok = _secant_log_gamma(s_max, m, d)
             if not ok:
                 s, ok = _solve_log_gamma(s_max, 0.02, m, d, True)
         if not ok or not math.isfinite(s):
             return _nan_hcs(), st.GAMMA_UNSOLVED
-        gamma = math.exp(s)
-    h = hcs_state(m, gamma, d, hcs_order, equipartition)
+    if equipartition or elastic:
+        h = hcs_state(m, 1.0, d, hcs_order, equipartition)
+    else:
+        h = hcs_state_at_root(m, math.exp(s), d, hcs_order)
     if elastic:  # remove the O(1e-17) round-off of the cooling rate and its derivative
         h = HCSState(h.gamma, h.gamma1, h.gamma2, 0.0, h.c1, h.c2, h.dgamma, h.dgamma1, h.dgamma2, 0.0,
                      h.dc1, h.dc2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
