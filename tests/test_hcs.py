@@ -183,3 +183,23 @@ def test_balance_with_shared_roots_equals_the_pair_formulas(d):
                 got = [getattr(q, "d1" if k == 0 else "d2") for q in (bd.zeta1, bd.zeta2, bd.c1, bd.c2)]
                 want = [np.imag(q) / h for q in (*zc, *cc)] if cum else [np.imag(q) / h for q in zc] + [0.0, 0.0]
                 np.testing.assert_allclose(got, want, rtol=1e-11, atol=1e-13 * (1 + max(map(abs, want))))
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_newton_start_is_the_root_for_elastic_like_collisions(d):
+    """The solver's start value (quadratic root with the self part frozen) is the exact
+    Maxwellian root when like collisions are elastic (alpha11 = alpha22 = 1: no self part),
+    and a root-independent derivation of it: G(gamma) of temperature_ratio_condition vanishes."""
+    from granmix.theory.hcs import temperature_ratio_condition
+    from granmix.theory.kernel import _maxwellian_start
+
+    rng = np.random.default_rng(11)
+    for _ in range(200):
+        mu, om = 10 ** rng.uniform(-3, 3), 10 ** rng.uniform(-1, 1)
+        x1, a12 = rng.uniform(1e-4, 1 - 1e-4), rng.uniform(0.05, 0.999)
+        m = mixture(mu, om, x1, 1.0, 1.0, a12, d)
+        g = np.exp(_maxwellian_start(m))
+        r = ev(mu, om, x1, 1.0, 1.0, a12, dimension=d)
+        assert abs(g / float(r["gamma"]) - 1) < 1e-12
+        scale = abs(temperature_ratio_condition(m, 2 * g)) + abs(temperature_ratio_condition(m, g / 2))
+        assert abs(temperature_ratio_condition(m, g)) < 1e-13 * scale
