@@ -198,7 +198,7 @@ def test_newton_start_is_the_root_for_elastic_like_collisions(d):
         mu, om = 10 ** rng.uniform(-3, 3), 10 ** rng.uniform(-1, 1)
         x1, a12 = rng.uniform(1e-4, 1 - 1e-4), rng.uniform(0.05, 0.999)
         m = mixture(mu, om, x1, 1.0, 1.0, a12, d)
-        g = np.exp(_maxwellian_start(m))
+        g = _maxwellian_start(m)
         r = ev(mu, om, x1, 1.0, 1.0, a12, dimension=d)
         assert abs(g / float(r["gamma"]) - 1) < 1e-12
         scale = abs(temperature_ratio_condition(m, 2 * g)) + abs(temperature_ratio_condition(m, g / 2))

@@ -99,21 +99,26 @@ _H = 1e-30  # complex step
 _NAN = math.nan
 
 # ---------------------------------------------------------------------------------------
-# HCS: temperature ratio (bracketing + Brent in s = ln gamma)
+# HCS: temperature ratio (safeguarded Newton and secant in gamma; bracketing + Brent in s = ln gamma)
 # ---------------------------------------------------------------------------------------
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _residual_gamma(g, m, d, cum):
+    """:func:`_residual` at gamma = g (no exponential)."""
+    if not cum:
+        return temperature_ratio_condition(m, g)
+    return hcs_balance(m, g, d, True).residual
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
 def _residual(s, m, d, cum):
-    """Sign-faithful residual of zeta1* = zeta2* at gamma = exp(s).
+    """Sign-faithful residual of zeta1* = zeta2* at gamma = exp(s) (:func:`_residual_gamma`).
 
     Maxwellian states use the reduced condition (two square roots); with cumulants the
-    full zeta1* - zeta2* with c_i solved at that gamma.
+    reduced zeta1* - zeta2* of :func:`~granmix.theory.hcs.hcs_balance`, c_i solved at that gamma.
     """
-    gamma = math.exp(s)
-    if not cum:
-        return temperature_ratio_condition(m, gamma)
-    return hcs_balance(m, gamma, d, True).residual
+    return _residual_gamma(math.exp(s), m, d, cum)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
@@ -207,10 +212,9 @@ def _solve_log_gamma(s0, step, m, d, cum):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _residual_slope(s, m, d, cum):
-    """:func:`_residual` and its derivative along s = ln gamma (one dual evaluation)."""
-    g = math.exp(s)
-    gd = Dual(g, 0.0, g)  # d gamma / ds = gamma
+def _residual_slope(g, m, d, cum):
+    """:func:`_residual` at gamma = g and its derivative along gamma (one dual evaluation)."""
+    gd = Dual(g, 0.0, 1.0)
     if not cum:
         f = temperature_ratio_condition(m, gd)
         return f.v, f.d2
@@ -219,57 +223,103 @@ def _residual_slope(s, m, d, cum):
 
 
 _NEWTON_MAXIT = 40
-_NEWTON_MAXSTEP = 2.0     # largest Newton step in ln(gamma)
-_NEWTON_STEPTOL = 1e-11   # converged when a step is below this (relative to max(1, |s|))
+_NEWTON_MAXFACTOR = math.exp(2.0)  # largest step before there is a bracket: a factor e^2 in gamma
+_GAMMA_RANGE = 1e87                # gamma outside [1/range, range] (|ln gamma| > 200): no root
 _START_STEPTOL = 0.1      # the Maxwellian root as the start of the cumulant solve only: its error, ~ 0.1^2, is
                           # below the distance to the cumulant root (median 0.02, 10 % above 0.1 on the benchmark
                           # domain), so more digits of the start buy nothing
+_ROOT_STEPTOL = 1e-8      # Newton: a step below this leaves an error ~ step^2 ~ 1e-16, removed by hcs_state_at_root
+_SECANT_STEPTOL = 1e-9    # secant (order 1.6): a step of 1e-9 leaves an error ~ 1e-9 x previous step, ~ 1e-15
+
+
+@stage
+def _safeguarded(g, g_new, slope, f, lo, hi):
+    """The next iterate of :func:`_newton_gamma` / :func:`_secant_gamma`: ``g_new`` unless it
+    leaves the bracket ``[lo, hi]`` or the slope is not positive (then the geometric midpoint of
+    the bracket); before there is a bracket, at most a factor ``_NEWTON_MAXFACTOR`` from ``g``,
+    towards the sign change when the slope is wrong (the residual goes from -inf to +inf)."""
+    if lo > 0.0 and hi < math.inf:
+        if not (slope > 0.0 and lo <= g_new <= hi):
+            return math.sqrt(lo * hi)
+        return g_new
+    if slope > 0.0:
+        return min(max(g_new, g / _NEWTON_MAXFACTOR), g * _NEWTON_MAXFACTOR)
+    return g / _NEWTON_MAXFACTOR if f > 0.0 else g * _NEWTON_MAXFACTOR
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _newton_log_gamma(s0, m, d, cum, steptol):
-    """Safeguarded Newton iteration for the root of zeta1* = zeta2* in s = ln(gamma), from s0.
+def _newton_gamma(g0, m, d, cum, steptol):
+    """Safeguarded Newton iteration for the root gamma of zeta1* = zeta2*, from g0.
 
-    Each iterate updates a bracket (the last s with a negative and with a positive residual);
-    a Newton step that leaves the bracket or has the wrong slope is replaced by bisection of
-    the bracket; before there is a bracket, steps are limited to ``_NEWTON_MAXSTEP`` (and a
-    wrong slope gives a step of that length towards the sign change, since the residual goes
-    from -inf to +inf).  Without convergence in ``_NEWTON_MAXIT`` steps (``ok = False``) the
-    caller falls back to bracketing and Brent's method (:func:`_solve_log_gamma`).  Converged when a step is below ``steptol``
-    (relative; ``_NEWTON_STEPTOL`` for a root that is returned): the error of the returned
-    iterate is then of the order of the square of that step, far below rounding.  Returns
-    ``(s, ok)``.
+    Each iterate updates a bracket (the last gamma with a negative and with a positive
+    residual); a step that leaves the bracket or has the wrong slope is replaced by the
+    geometric midpoint of the bracket; before there is a bracket, steps change gamma by at
+    most a factor e^2 (:func:`_safeguarded`).  Converged when a step is below ``steptol``
+    relative to gamma: the error of the returned iterate is then of the order of the square of
+    that step.  Without convergence in ``_NEWTON_MAXIT`` steps (``ok = False``) the caller falls
+    back to bracketing and Brent's method in ln gamma (:func:`_solve_log_gamma`).  Returns
+    ``(gamma, ok)``.
     """
-    s = s0
-    lo = -math.inf  # last s with a negative residual
-    hi = math.inf   # last s with a positive residual
+    g = g0
+    lo = 0.0        # last gamma with a negative residual
+    hi = math.inf   # last gamma with a positive residual
     for _ in range(_NEWTON_MAXIT):
-        f, fp = _residual_slope(s, m, d, cum)
+        f, fp = _residual_slope(g, m, d, cum)
         if not (math.isfinite(f) and math.isfinite(fp)):
             return math.nan, False
         if f == 0.0:
-            return s, True
+            return g, True
         if f < 0.0:
-            lo = s
+            lo = g
         else:
-            hi = s
-        a = min(lo, hi)
-        b = max(lo, hi)
-        bracketed = math.isfinite(a) and math.isfinite(b)
+            hi = g
         step = -f / fp
-        s_new = s + step
-        if fp > 0.0 and abs(step) <= steptol * max(1.0, abs(s)):
-            return s_new, True
-        if bracketed:
-            if not (fp > 0.0 and a <= s_new <= b):
-                s_new = 0.5 * (a + b)
-        elif fp > 0.0:  # no bracket yet: damped Newton step
-            s_new = s + max(-_NEWTON_MAXSTEP, min(_NEWTON_MAXSTEP, step))
-        else:  # downhill slope: walk towards the sign change (residual -> -inf / +inf as s -> -inf / +inf)
-            s_new = s - _NEWTON_MAXSTEP if f > 0.0 else s + _NEWTON_MAXSTEP
-        if abs(s_new) > 200.0:
+        if fp > 0.0 and abs(step) <= steptol * g:
+            return g + step, True
+        g = _safeguarded(g, g + step, fp, f, lo, hi)
+        if not (1.0 / _GAMMA_RANGE < g < _GAMMA_RANGE):
             return math.nan, False
-        s = s_new
+    return math.nan, False
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _secant_gamma(g0, m, d):
+    """Root gamma of the cumulant HCS condition from g0 (near the Maxwellian root): one Newton
+    step (a dual evaluation at g0), then secant steps (real evaluations, each about a third of
+    the cost of a dual one), with the safeguards of :func:`_newton_gamma`.  Converged when a
+    step is below ``_SECANT_STEPTOL`` relative to gamma: the iterate returned is then within
+    about 1e-15 of the root, and :func:`hcs_state_at_root` takes it the rest of the way.
+    Returns ``(gamma, ok)``; ``ok = False`` sends the caller to Brent's method.
+    """
+    lo = 0.0
+    hi = math.inf
+    f, slope = _residual_slope(g0, m, d, True)
+    g = g0
+    g_old = g0
+    f_old = f
+    for it in range(_NEWTON_MAXIT):
+        if it > 0:
+            f = _residual_gamma(g, m, d, True)
+            slope = (f - f_old) / (g - g_old)
+        if not (math.isfinite(f) and math.isfinite(slope)):
+            return math.nan, False
+        if f == 0.0:
+            return g, True
+        if f < 0.0:
+            lo = g
+        else:
+            hi = g
+        step = -f / slope
+        if slope > 0.0 and abs(step) <= _SECANT_STEPTOL * g:
+            return g + step, True
+        g_new = _safeguarded(g, g + step, slope, f, lo, hi)
+        if g_new == g:
+            return g, True
+        if not (1.0 / _GAMMA_RANGE < g_new < _GAMMA_RANGE):
+            return math.nan, False
+        g_old = g
+        f_old = f
+        g = g_new
     return math.nan, False
 
 
@@ -278,7 +328,7 @@ _START_PASSES = 2  # fixed-point passes of _maxwellian_start
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
 def _maxwellian_start(m):
-    r"""Start value of the Newton iteration in s = ln(gamma): the root of the Maxwellian condition
+    r"""Start value of the Newton iteration for gamma: the root of the Maxwellian condition
     with its self-collision part frozen.
 
     With :func:`~granmix.theory.hcs.maxwellian_condition_coefficients`, :math:`\gamma G(\gamma)
@@ -298,64 +348,7 @@ def _maxwellian_start(m):
         if k < _START_PASSES:
             a = a0 + (1.4142135623730951 * (s1 * math.sqrt(m.mu21 * g) - s2)
                       / (4.0 * (1.0 + m.alpha12) * math.sqrt(m.mu21 * g + m.mu12)))
-    s = math.log(g)
-    return s if math.isfinite(s) and abs(s) < 100.0 else 0.0
-
-
-_ROOT_STEPTOL = 1e-8     # Newton: a step below this leaves an error ~ step^2 ~ 1e-16, removed by hcs_state_at_root
-_SECANT_STEPTOL = 1e-9   # secant (order 1.6): a step of 1e-9 leaves an error ~ 1e-9 x previous step, ~ 1e-15
-
-
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _secant_log_gamma(s0, m, d):
-    """Root of the cumulant HCS condition in s = ln(gamma) from s0 (near the Maxwellian root):
-    one Newton step (a dual evaluation at s0), then secant steps (real evaluations, each about
-    a third of the cost of a dual one), with the safeguards of :func:`_newton_log_gamma`
-    (bracket, bisection when a step leaves it, steps of at most ``_NEWTON_MAXSTEP`` before
-    there is one).  Converged when a step is below ``_SECANT_STEPTOL`` (relative): the
-    iterate returned is then within about 1e-15 of the root, and :func:`hcs_state_at_root`
-    takes it the rest of the way.  Returns ``(s, ok)``; ``ok = False`` sends the caller to
-    Brent's method.
-    """
-    lo = -math.inf  # last s with a negative residual
-    hi = math.inf   # last s with a positive residual
-    f, slope = _residual_slope(s0, m, d, True)
-    s = s0
-    s_old = s0
-    f_old = f
-    for it in range(_NEWTON_MAXIT):
-        if it > 0:
-            f = _residual(s, m, d, True)
-            slope = (f - f_old) / (s - s_old)
-        if not (math.isfinite(f) and math.isfinite(slope)):
-            return math.nan, False
-        if f == 0.0:
-            return s, True
-        if f < 0.0:
-            lo = s
-        else:
-            hi = s
-        a = min(lo, hi)
-        b = max(lo, hi)
-        step = -f / slope
-        s_new = s + step
-        if slope > 0.0 and abs(step) <= _SECANT_STEPTOL * max(1.0, abs(s)):
-            return s_new, True
-        if math.isfinite(a) and math.isfinite(b):
-            if not (slope > 0.0 and a <= s_new <= b):
-                s_new = 0.5 * (a + b)
-        elif slope > 0.0:
-            s_new = s + max(-_NEWTON_MAXSTEP, min(_NEWTON_MAXSTEP, step))
-        else:
-            s_new = s - _NEWTON_MAXSTEP if f > 0.0 else s + _NEWTON_MAXSTEP
-        if s_new == s:
-            return s, True
-        if abs(s_new) > 200.0:
-            return math.nan, False
-        s_old = s
-        f_old = f
-        s = s_new
-    return math.nan, False
+    return g if math.isfinite(g) and 1e-40 < g < 1e40 else 1.0
 
 
 # ---------------------------------------------------------------------------------------
@@ -447,22 +440,24 @@ def gmd06_hcs_stage(m, d, hcs_order, equipartition):
     """
     cum = hcs_order >= 1
     elastic = m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0
-    s = 0.0
+    gamma = 1.0
     if not (equipartition or elastic):
-        s, ok = _newton_log_gamma(_maxwellian_start(m), m, d, False, _START_STEPTOL if cum else _ROOT_STEPTOL)
+        gamma, ok = _newton_gamma(_maxwellian_start(m), m, d, False, _START_STEPTOL if cum else _ROOT_STEPTOL)
         if not ok:
             s, ok = _solve_log_gamma(0.0, 0.25, m, d, False)
+            gamma = math.exp(s)
         if ok and cum:
-            s_max = s
-            s, ok = _secant_log_gamma(s_max, m, d)
+            g_max = gamma
+            gamma, ok = _secant_gamma(g_max, m, d)
             if not ok:
-                s, ok = _solve_log_gamma(s_max, 0.02, m, d, True)
-        if not ok or not math.isfinite(s):
+                s, ok = _solve_log_gamma(math.log(g_max), 0.02, m, d, True)
+                gamma = math.exp(s)
+        if not ok or not math.isfinite(gamma):
             return _nan_hcs(), st.GAMMA_UNSOLVED
     if equipartition or elastic:
         h = hcs_state(m, 1.0, d, hcs_order, equipartition)
     else:
-        h = hcs_state_at_root(m, math.exp(s), d, hcs_order)
+        h = hcs_state_at_root(m, gamma, d, hcs_order)
     if elastic:  # remove the O(1e-17) round-off of the cooling rate and its derivative
         h = HCSState(h.gamma, h.gamma1, h.gamma2, 0.0, h.c1, h.c2, h.dgamma, h.dgamma1, h.dgamma2, 0.0,
                      h.dc1, h.dc2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
