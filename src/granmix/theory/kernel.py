@@ -323,7 +323,7 @@ def _secant_gamma(g0, m, d):
     return math.nan, False
 
 
-_START_PASSES = 2  # fixed-point passes of _maxwellian_start
+_START_PASSES = 1  # fixed-point passes of _maxwellian_start (a second one costs about what it saves)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
@@ -337,7 +337,7 @@ def _maxwellian_start(m):
     :math:`S` held at the previous estimate (0 at first) the quadratic has one positive root
     (:math:`b_0 < 0 < c_0`); ``_START_PASSES`` updates of :math:`S`.  Exact when
     :math:`\alpha_{11} = \alpha_{22} = 1`; elsewhere it saves about two Newton iterations
-    (5.9 -> 3.5 on the benchmark domain).
+    (Newton iterations to a step of 1e-8 from gamma = 1 and with one pass: 5.9 and 4.1 on the benchmark domain).
     """
     s1, s2, a0, b0, c0 = maxwellian_condition_coefficients(m)
     a = a0
@@ -370,7 +370,7 @@ def hcs_state(m, gamma, d, hcs_order, equipartition):
     return _hcs_record(b, gamma, m.x1, m.x2, equipartition, 0.0)
 
 
-@stage
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
 def hcs_state_at_root(m, gamma, d, hcs_order):
     r""":func:`hcs_state` at the root of :math:`\zeta_1^* = \zeta_2^*` next to ``gamma``.
 
