@@ -27,7 +27,7 @@ import numba
 import numpy as np
 
 __all__ = ["N_CF", "M_CF", "K_S", "LAM_C", "LAM_MIN", "LAM_MAX", "TABLES", "eval_family", "dense_table",
-           "eval_transport_dense", "eval_scalar_family"]
+           "eval_transport_dense", "like_pair_table", "eval_like_dense", "eval_scalar_family"]
 
 
 def _load():
@@ -159,10 +159,45 @@ def eval_transport_dense(C, D, L, N, M, u, lam, fam, mon):
             lp *= w
         up *= u
     nm = (D + 1) * (L + 1)
+    _store(np.dot(C, mon[:nm]), N, M, np.sqrt(u * v), fam)
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=True)
+def like_pair_table(C, D, L, H):
+    r"""The dense table ``C`` (:func:`dense_table`) at :math:`u = 1/2` (like particles at
+    equal temperatures), a polynomial in :math:`\lambda - \lambda_c`:
+    ``H[r(L+1) + b] = 2^{-D} sum_a C[r, a(L+1) + b]`` (every Bernstein basis function of
+    degree ``D`` is :math:`2^{-D}` at :math:`u = 1/2`); ``H`` is 1-D, of length >=
+    ``C.shape[0] (L + 1)``."""
+    s = 0.5 ** D
+    for r in range(C.shape[0]):
+        for b in range(L + 1):
+            t = 0.0
+            for a in range(D + 1):
+                t += C[r, a * (L + 1) + b]
+            H[r * (L + 1) + b] = s * t
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=True)
+def eval_like_dense(H, L, N, M, lam, fam, mon):
+    """:func:`eval_transport_dense` at ``u = 1/2`` from :func:`like_pair_table` ``H``.
+
+    ``mon`` is a work array of length >= L+1.
+    """
+    w = lam - LAM_C
+    lp = 1.0
+    for b in range(L + 1):
+        mon[b] = lp
+        lp *= w
+    nr = 4 * (M + 1) * N * N
+    _store(np.dot(H[: nr * (L + 1)].reshape((nr, L + 1)), mon[: L + 1]), N, M, 0.5, fam)
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=True)
+def _store(res, N, M, pq, fam):
+    """Rows of a dense evaluation into ``fam[4, M+1, N, N]``; ``VM`` rows times ``pq``."""
     flat = fam.reshape(-1)
-    res = np.dot(C, mon[:nm])
     nblk = (M + 1) * N * N
-    pq = np.sqrt(u * v)
     for r in range(res.shape[0]):
         flat[r] = res[r] * pq if nblk <= r < 2 * nblk else res[r]
 

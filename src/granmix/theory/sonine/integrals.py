@@ -71,8 +71,8 @@ import numpy as np
 
 from .basis import HALF_W, HALF_X, HERM_W, HERM_X, laguerre_all
 
-__all__ = ["perp_tables", "pair_transport_families", "pair_scalar_family", "nodes_transport",
-           "nodes_scalar"]
+__all__ = ["perp_tables", "pair_transport_families", "pair_transport_quadrature", "transport_work",
+           "pair_scalar_family", "nodes_transport", "nodes_scalar"]
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -115,6 +115,36 @@ def nodes_scalar(K, M1, M2):
     return K + M1 + M2 + 1
 
 
+@numba.njit(cache=True, error_model="numpy")
+def transport_work(N, M):
+    """Work arrays of :func:`pair_transport_quadrature` for orders ``N``, ``M`` (any ``d``).
+
+    A tuple of 2-D arrays: the node functions and the weighted stacks of the product rule
+    (node-major, ``n*n`` rows, ``n = 2N + M + 1``), the matrix products, the scratch
+    Laguerre values and the perpendicular tables of :func:`perp_tables` for ``d = 2``
+    (row 0) and ``d = 3`` (row 1).
+    """
+    n = 2 * N + M + 1
+    nn = n * n
+    mz = max(M, 1)          # reference orders m != 1: 0, 2, ..., M
+    mx = M + 1
+    npt = max(N, M + 1)
+    hh = np.empty((2, npt))
+    t1 = np.empty((2, npt * npt))
+    t2 = np.empty((2, npt * npt))
+    for di in range(2):
+        h_, a_, b_ = perp_tables(0.5 * (di - 1.0), npt)
+        hh[di] = h_
+        t1[di] = a_.ravel()
+        t2[di] = b_.ravel()
+    return (np.empty((nn, mz * N)), np.empty((nn, mz * N)), np.empty((nn, mz * N)), np.empty((nn, mz * N)),
+            np.empty((nn, N)), np.empty((nn, N)), np.empty((nn, N)), np.empty((nn, 2 * N)),
+            np.empty((nn, mx * N)), np.empty((nn, 2 * mx * N)), np.empty((nn, N)), np.empty((nn, 2 * N)),
+            np.empty((mz * N, N)), np.empty((mz * N, N)), np.empty((mz * N, N)), np.empty((mz * N, 2 * N)),
+            np.empty((mx * N, N)), np.empty((2 * mx * N, 2 * N)),
+            np.empty((8, max(N, M + 1))), hh, t1, t2)
+
+
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "nsz"})
 def pair_transport_families(d, N, M, q2, lam, VL, VM, TL, TM):
     r"""Vector and tensor families of one ordered pair, orders ``k, l < N``, ``m <= M``.
@@ -138,40 +168,39 @@ def pair_transport_families(d, N, M, q2, lam, VL, VM, TL, TM):
 
     Notes
     -----
-    The parallel integrals are sums over the ``n x n`` nodes of the product rule of
-    weighted products of one-dimensional Laguerre functions; they are formed as matrix
-    products (nodes x N)^T (nodes x N), so the work is done by BLAS.
+    Allocates its work arrays (:func:`transport_work`); repeated calls should use
+    :func:`pair_transport_quadrature` with work arrays made once.
     """
+    pair_transport_quadrature(d, N, M, q2, lam, VL, VM, TL, TM, transport_work(N, M))
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "nsz"})
+def pair_transport_quadrature(d, N, M, q2, lam, VL, VM, TL, TM, work):
+    r""":func:`pair_transport_families` with the work arrays ``work`` of :func:`transport_work`.
+
+    The parallel integrals are sums over the ``n x n`` nodes of the product rule of
+    weighted products of one-dimensional Laguerre functions.  Every product that carries a
+    reference polynomial of the same particle is one matrix product over the nodes
+    (``nodes x (orders m, i)``)^T (``nodes x j``), the weights and the reference polynomials
+    folded into the left factor, so the work is done by six BLAS calls without allocation.
+    """
+    (LU, LW, LA0, LA12, DV, EV, TV0, TV12, LAv, LB, ZE, ZZ,
+     RU, RW, RA0, RA12, RAv, RB, sc, hh_, t1_, t2_) = work
     n = 2 * N + M + 1
-    nn = n * n
+    mz = max(M, 1)
+    mx = M + 1
     q = np.sqrt(q2)
     p = np.sqrt(1.0 - q2)
+    di = 1 if d == 3.0 else 0
     beta = 0.5 * (d - 3.0)
-    hh, t1, t2 = perp_tables(beta, max(N, M + 1))
+    npt = hh_.shape[1]
+    hh = hh_[di]
+    t1 = t1_[di].reshape((npt, npt))
+    t2 = t2_[di].reshape((npt, npt))
     inv_d = 1.0 / d
-    # per-node one-dimensional functions (rows: nodes)
-    XE = np.empty((nn, N))    # x E_i(x)
-    E_ = np.empty((nn, N))    # E_i(x)
-    X2F = np.empty((nn, N))   # x^2 F_i(x)
-    F_ = np.empty((nn, N))    # F_i(x)
-    DV = np.empty((nn, N))    # x' E_j(x') - x E_j(x)
-    EV = np.empty((nn, N))    # E_j(x') - E_j(x)
-    TV0 = np.empty((nn, N))   # x'^2 F_j(x') - x^2 F_j(x)
-    TV1 = np.empty((nn, N))   # (2 x x' - (x^2+x'^2)/d) F_j(x') - (2 - 2/d) x^2 F_j(x)
-    TV2 = np.empty((nn, N))   # F_j(x') - F_j(x)
-    ZE = np.empty((nn, N))    # z E_l(z)
-    Z2F = np.empty((nn, N))   # z^2 F_l(z)
-    FZ = np.empty((nn, N))    # F_l(z)
-    WPX = np.empty((M + 1, nn))  # w L_a^(-1/2)(x^2)
-    WPZ = np.empty((M + 1, nn))  # w L_m^(-1/2)(z^2)
-    Ex = np.empty(N)
-    Exp = np.empty(N)
-    Ez = np.empty(N)
-    Fx = np.empty(N)
-    Fxp = np.empty(N)
-    Fz = np.empty(N)
-    Px = np.empty(M + 1)
-    Pz = np.empty(M + 1)
+    c1d = 2.0 - 2.0 * inv_d
+    ql = q * (1.0 - lam)
+    Ex, Exp, Ez, Fx, Fxp, Fz, Px, Pz = sc[0], sc[1], sc[2], sc[3], sc[4], sc[5], sc[6], sc[7]
     r = 0
     for a in range(n):
         g = HALF_X[n, a]
@@ -181,7 +210,7 @@ def pair_transport_families(d, N, M, q2, lam, VL, VM, TL, TM):
             w = wg * HERM_W[n, b]
             x = q * g + p * hv
             z = -p * g + q * hv
-            xp = q * (1.0 - lam) * g + p * hv
+            xp = ql * g + p * hv
             x2 = x * x
             xp2 = xp * xp
             z2 = z * z
@@ -194,70 +223,38 @@ def pair_transport_families(d, N, M, q2, lam, VL, VM, TL, TM):
             laguerre_all(-0.5, x2, M + 1, Px)
             laguerre_all(-0.5, z2, M + 1, Pz)
             c1 = 2.0 * x * xp - (x2 + xp2) * inv_d
-            c1l = (2.0 - 2.0 * inv_d) * x2
+            c1l = c1d * x2
             for j in range(N):
-                XE[r, j] = x * Ex[j]
-                E_[r, j] = Ex[j]
-                X2F[r, j] = x2 * Fx[j]
-                F_[r, j] = Fx[j]
-                DV[r, j] = xp * Exp[j] - x * Ex[j]
+                dv = xp * Exp[j] - x * Ex[j]
+                tv0 = xp2 * Fxp[j] - x2 * Fx[j]
+                tv2 = Fxp[j] - Fx[j]
+                DV[r, j] = dv
                 EV[r, j] = Exp[j] - Ex[j]
-                TV0[r, j] = xp2 * Fxp[j] - x2 * Fx[j]
-                TV1[r, j] = c1 * Fxp[j] - c1l * Fx[j]
-                TV2[r, j] = Fxp[j] - Fx[j]
+                TV0[r, j] = tv0
+                TV12[r, j] = c1 * Fxp[j] - c1l * Fx[j]
+                TV12[r, N + j] = tv2
                 ZE[r, j] = z * Ez[j]
-                Z2F[r, j] = z2 * Fz[j]
-                FZ[r, j] = Fz[j]
-            for m in range(M + 1):
-                WPX[m, r] = w * Px[m]
-                WPZ[m, r] = w * Pz[m]
+                ZZ[r, j] = z2 * Fz[j]
+                ZZ[r, N + j] = Fz[j]
+                for m in range(mx):
+                    wx = w * Px[m]
+                    LAv[r, m * N + j] = wx * dv
+                    LB[r, m * N + j] = wx * tv0
+                    LB[r, (mx + m) * N + j] = wx * tv2
+                    if m != 1:
+                        c = (m - 1 if m > 1 else 0) * N + j
+                        wz = w * Pz[m]
+                        LU[r, c] = wz * (x * Ex[j])
+                        LW[r, c] = wz * Ex[j]
+                        LA0[r, c] = wz * (x2 * Fx[j])
+                        LA12[r, c] = wz * Fx[j]
             r += 1
-    U = np.zeros((M + 1, N, N))
-    W = np.zeros((M + 1, N, N))
-    A0 = np.zeros((M + 1, N, N))
-    A1 = np.zeros((M + 1, N, N))
-    A2 = np.zeros((M + 1, N, N))
-    Av = np.empty((M + 1, N, N))
-    B0 = np.empty((M + 1, N, N))
-    B1 = np.empty((M + 1, N, N))
-    B2 = np.empty((M + 1, N, N))
-    B3 = np.empty((M + 1, N, N))
-    S = np.empty((nn, N))
-    for m in range(M + 1):
-        wz = WPZ[m]
-        if m != 1:
-            for rr in range(nn):
-                for j in range(N):
-                    S[rr, j] = wz[rr] * XE[rr, j]
-            U[m] = np.dot(S.T, DV)
-            for rr in range(nn):
-                for j in range(N):
-                    S[rr, j] = wz[rr] * E_[rr, j]
-            W[m] = np.dot(S.T, EV)
-            for rr in range(nn):
-                for j in range(N):
-                    S[rr, j] = wz[rr] * X2F[rr, j]
-            A0[m] = np.dot(S.T, TV0)
-            for rr in range(nn):
-                for j in range(N):
-                    S[rr, j] = wz[rr] * F_[rr, j]
-            A1[m] = np.dot(S.T, TV1)
-            A2[m] = np.dot(S.T, TV2)
-        wx = WPX[m]   # split index aa = m of the particle-1 reference polynomial
-        for rr in range(nn):
-            for j in range(N):
-                S[rr, j] = wx[rr] * DV[rr, j]
-        Av[m] = np.dot(S.T, ZE)
-        for rr in range(nn):
-            for j in range(N):
-                S[rr, j] = wx[rr] * TV0[rr, j]
-        B0[m] = np.dot(S.T, Z2F)
-        B1[m] = np.dot(S.T, FZ)
-        for rr in range(nn):
-            for j in range(N):
-                S[rr, j] = wx[rr] * TV2[rr, j]
-        B2[m] = np.dot(S.T, Z2F)
-        B3[m] = np.dot(S.T, FZ)
+    np.dot(LU.T, DV, RU)
+    np.dot(LW.T, EV, RW)
+    np.dot(LA0.T, TV0, RA0)
+    np.dot(LA12.T, TV12, RA12)
+    np.dot(LAv.T, ZE, RAv)
+    np.dot(LB.T, ZZ, RB)
     # perpendicular contractions
     s1_0 = beta + 1.0      # E[R L_0] ;  E[R L_1] = -(beta + 1)
     c_tm = 1.0 / (d - 1.0) - inv_d
@@ -270,6 +267,7 @@ def pair_transport_families(d, N, M, q2, lam, VL, VM, TL, TM):
                 TM[m, k, l] = 0.0
         if m == 1:
             continue
+        o = (m - 1 if m > 1 else 0) * N
         for k in range(N):
             for l in range(N):
                 sv = 0.0
@@ -279,10 +277,10 @@ def pair_transport_families(d, N, M, q2, lam, VL, VM, TL, TM):
                         aa = l - i
                         bb = k - j
                         if aa == bb:
-                            sv += hh[aa] * U[m, i, j]
-                            st += (1.0 - inv_d) * hh[aa] * A0[m, i, j]
-                        sv += t1[aa, bb] * W[m, i, j]
-                        st += t1[aa, bb] * A1[m, i, j] + (1.0 - inv_d) * t2[aa, bb] * A2[m, i, j]
+                            sv += hh[aa] * RU[o + i, j]
+                            st += (1.0 - inv_d) * hh[aa] * RA0[o + i, j]
+                        sv += t1[aa, bb] * RW[o + i, j]
+                        st += t1[aa, bb] * RA12[o + i, j] + (1.0 - inv_d) * t2[aa, bb] * RA12[o + i, N + j]
                 VL[m, k, l] = sv
                 TL[m, k, l] = st
         # particle 1 carries L_m^{(d/2-1)}(X^2) = sum_a L_a^{(-1/2)}(x^2) L_{m-a}^{(beta)}(R)
@@ -295,12 +293,17 @@ def pair_transport_families(d, N, M, q2, lam, VL, VM, TL, TM):
                     for j in range(k + 1):
                         bb = k - j
                         t0v = hh[bb] if bb == c else 0.0
-                        t1v = t1[bb, c] if c < t1.shape[0] and bb < t1.shape[0] else 0.0
-                        sv += t0v * Av[aa, j, l]
-                        st += (1.0 - inv_d) * t0v * B0[aa, j, l] - inv_d * t1v * B2[aa, j, l]
-                        st += -inv_d * t0v * s1_0 * B1[aa, j, l] + c_tm * t1v * s1_0 * B3[aa, j, l]
+                        t1v = t1[bb, c] if c < npt and bb < npt else 0.0
+                        b0 = RB[aa * N + j, l]
+                        b1 = RB[aa * N + j, N + l]
+                        b2 = RB[(mx + aa) * N + j, l]
+                        b3 = RB[(mx + aa) * N + j, N + l]
+                        sv += t0v * RAv[aa * N + j, l]
+                        st += (1.0 - inv_d) * t0v * b0 - inv_d * t1v * b2
+                        st += -inv_d * t0v * s1_0 * b1 + c_tm * t1v * s1_0 * b3
                         if l >= 1:
-                            st += inv_d * t0v * s1_0 * B1[aa, j, l - 1] - c_tm * t1v * s1_0 * B3[aa, j, l - 1]
+                            st += (inv_d * t0v * s1_0 * RB[aa * N + j, N + l - 1]
+                                   - c_tm * t1v * s1_0 * RB[(mx + aa) * N + j, N + l - 1])
                 VM[m, k, l] = sv
                 TM[m, k, l] = st
 

@@ -64,8 +64,8 @@ import numba
 import numpy as np
 
 from .basis import LAG_W, LAG_X, NODES_MAX, laguerre_all
-from .closed_forms import LAM_MAX, LAM_MIN, eval_transport_dense
-from .integrals import pair_transport_families
+from .closed_forms import LAM_MAX, LAM_MIN, eval_like_dense, eval_transport_dense, like_pair_table
+from .integrals import pair_transport_quadrature, transport_work
 
 __all__ = ["solve_transport", "make_workspace", "collision_matrices", "source_vectors", "TRANSPORT_OUTPUTS",
            "source_rule", "N_MAX", "SCHEME_ORDER", "SCHEME_GMD06"]
@@ -104,24 +104,32 @@ def _norm(k, r, d):
 def make_workspace(N, M):
     """Work arrays of :func:`solve_transport` for orders ``N``, ``M`` (reuse across points).
 
-    ``(self_families, cross_families, powers, cache)``: the families are
+    ``(self_families, cross_families, powers, cache, quadrature, like)``: the families are
     ``[species, family (VL, VM, TL, TM), m, k, l]``; ``cache`` holds the parameters the
-    like-particle families were computed for (they depend on :math:`\alpha_{ii}` only).
+    like-particle families were computed for (they depend on :math:`\alpha_{ii}` only);
+    ``quadrature`` is :func:`.integrals.transport_work`; ``like`` holds
+    :func:`.closed_forms.like_pair_table` of the closed-form table in use.
     """
     fs = np.empty((2, 4, M + 1, N, N))
     fc = np.empty((2, 4, M + 1, N, N))
     mon = np.empty(4 * (2 * N + M + 4) ** 2)
     cache = np.full(6, np.nan)
-    return fs, fc, mon, cache
+    like = np.empty(4 * (M + 1) * N * N * (2 * N + M + 4))
+    return fs, fc, mon, cache, transport_work(N, M), like
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _pair(d, N, M, u, lam, cf, fam, mon):
+def _pair(d, N, M, u, lam, cf, fam, mon, work, like):
+    """Families of one pair: closed forms inside their lambda window (``like``: the table
+    at u = 1/2, :func:`.closed_forms.like_pair_table`, or empty), else the quadrature."""
     C, D, L = cf
     if C.shape[0] > 0 and LAM_MIN <= lam <= LAM_MAX:
-        eval_transport_dense(C, D, L, N, M, u, lam, fam, mon)
+        if like.shape[0] > 0:
+            eval_like_dense(like, L, N, M, lam, fam, mon)
+        else:
+            eval_transport_dense(C, D, L, N, M, u, lam, fam, mon)
     else:
-        pair_transport_families(d, N, M, u, lam, fam[0], fam[1], fam[2], fam[3])
+        pair_transport_quadrature(d, N, M, u, lam, fam[0], fam[1], fam[2], fam[3], work)
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -153,23 +161,27 @@ def collision_matrices(d, N, M, x, theta, s, alpha_self, alpha12, mu_ji, aref, c
     ws : tuple
         Work arrays from :func:`make_workspace` (``N``, ``M`` as here).
     """
-    fs, fc, mon, cache = ws
+    fs, fc, mon, cache, work, like = ws
     LV = np.zeros((2 * N, 2 * N))
     LT = np.zeros((2 * N, 2 * N))
     sp = 2.0 * math.pi ** ((d - 1.0) / 2.0) / math.gamma(d / 2.0)  # |S^{d-1}| / sqrt(pi)
     inv_tn = 1.0 / (1.0 - 1.0 / d)
     key = d * 1.0e6 + N * 1.0e3 + M * 10.0 + (1.0 if cf[0].shape[0] > 0 else 0.0)
+    if cf[0].shape[0] > 0 and cache[2] != key:
+        if cf[0].shape[0] * (cf[2] + 1) > like.shape[0]:
+            raise ValueError("make_workspace: like-pair table too narrow for the closed forms")
+        like_pair_table(cf[0], cf[1], cf[2], like)
     for i in range(2):
         # like collisions (q^2 = 1/2, lambda = 1 + alpha_ii) depend on alpha_ii only
         if not (cache[i] == alpha_self[i] and cache[2] == key):
             if i == 1 and cache[0] == alpha_self[1] and cache[2] == key:
                 fs[1, :, :, :, :] = fs[0]
             else:
-                _pair(d, N, M, 0.5, 1.0 + alpha_self[i], cf, fs[i], mon)
+                _pair(d, N, M, 0.5, 1.0 + alpha_self[i], cf, fs[i], mon, work, like)
             cache[i] = alpha_self[i]
         j = 1 - i
         u = theta[j] / (theta[i] + theta[j])
-        _pair(d, N, M, u, mu_ji[i] * (1.0 + alpha12) / u, cf, fc[i], mon)
+        _pair(d, N, M, u, mu_ji[i] * (1.0 + alpha12) / u, cf, fc[i], mon, work, like[:0])
     cache[2] = key
     for i in range(2):
         j = 1 - i
