@@ -111,3 +111,24 @@ def test_negative_fraction():
             if ref is not None:
                 assert negative_fraction(float(d), a, 1) == pytest.approx(ref, rel=1e-5, abs=1e-12)
     assert negative_fraction(3.0, np.array([1.0, 0.0, -0.015]), 1) < 1e-6
+
+
+@pytest.mark.parametrize("d", [2.0, 3.0])
+def test_first_sonine_negativity_flag_equals_the_scan(d):
+    """The K = 1 flag decision of the kernel (bounds on a_2, closed form, scan near the
+    threshold) equals the definition, negative_fraction(...) > tol by the scan, on a dense grid
+    of a_2 through both thresholds; and the closed form grows monotonically with |a_2| for
+    a_2 < 0, which the bounds rely on."""
+    from granmix.theory.kernel import _clear_negative_bounds, _negative_fraction_k1, _negative_part_exceeds_k1
+    from granmix.theory.sonine.hcs import NEGATIVE_FRACTION_TOL
+
+    below, above = _clear_negative_bounds(d)
+    grid = np.concatenate([np.linspace(-0.6, 0.6, 1201), np.linspace(above * 1.2, below * 0.8, 400)])
+    for a2 in grid:
+        want = negative_fraction(d, np.array([1.0, 0.0, a2]), 1) > NEGATIVE_FRACTION_TOL
+        assert _negative_part_exceeds_k1(d, a2) == want, a2
+    neg = -np.geomspace(1e-4, 0.6, 3000)
+    v = np.array([_negative_fraction_k1(d, a2)[0] for a2 in neg])
+    assert np.all(np.diff(v) > 0)
+    tol = NEGATIVE_FRACTION_TOL
+    assert _negative_fraction_k1(d, below)[0] <= 0.9 * tol < _negative_fraction_k1(d, 1.001 * below)[0]

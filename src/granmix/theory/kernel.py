@@ -550,10 +550,37 @@ def _negative_fraction_k1(d, a2):
     return -0.5 * a2 * total / norm, True
 
 
+def _clear_negative_bounds(d):
+    """``(a_below, a_above)`` for ``K = 1``, ``a_2 < 0``: the fraction of
+    :func:`_negative_fraction_k1` is below ``(1 - _CLEAR_MARGIN) NEGATIVE_FRACTION_TOL`` for
+    ``a_below < a_2 < 0`` and above ``(1 + _CLEAR_MARGIN) NEGATIVE_FRACTION_TOL`` for
+    ``a_2 < a_above`` (it grows monotonically with :math:`|a_2|`: the negative tail starts at
+    :math:`y = c + \\sqrt{c + 2/|a_2|}` and deepens; a test checks it).  Bisection on the closed
+    form, each bound kept on its safe side of the bracket; computed once at import."""
+    bounds = []
+    for target, safe_side in ((1.0 - _CLEAR_MARGIN, "zero"), (1.0 + _CLEAR_MARGIN, "far")):
+        lo, hi = -0.6, -1e-6  # fraction(lo) > target tol > fraction(hi) for d = 2, 3
+        for _ in range(80):
+            mid = 0.5 * (lo + hi)
+            if _negative_fraction_k1(d, mid)[0] > target * NEGATIVE_FRACTION_TOL:
+                lo = mid
+            else:
+                hi = mid
+        bounds.append(hi if safe_side == "zero" else lo)
+    return bounds[0], bounds[1]
+
+
 @stage
 def _negative_part_exceeds_k1(d, a2):
-    """``negative_fraction(d, [1, 0, a2], 1) > NEGATIVE_FRACTION_TOL``: from the closed form
-    (:func:`_negative_fraction_k1`) where it is unambiguous, else by the scan itself."""
+    """``negative_fraction(d, [1, 0, a2], 1) > NEGATIVE_FRACTION_TOL``: from the bounds of
+    :func:`_clear_negative_bounds` or the closed form (:func:`_negative_fraction_k1`) where they
+    are unambiguous, else by the scan itself."""
+    if a2 < 0.0 and (d == 3.0 or d == 2.0):
+        below, above = _CLEAR_NEGATIVE_3 if d == 3.0 else _CLEAR_NEGATIVE_2
+        if a2 > below:
+            return False
+        if a2 < above:
+            return True
     v, clear = _negative_fraction_k1(d, a2)
     if clear and abs(v - NEGATIVE_FRACTION_TOL) > _CLEAR_MARGIN * NEGATIVE_FRACTION_TOL:
         return v > NEGATIVE_FRACTION_TOL
@@ -561,6 +588,10 @@ def _negative_part_exceeds_k1(d, a2):
     a[0] = 1.0
     a[2] = a2
     return negative_fraction(d, a, 1) > NEGATIVE_FRACTION_TOL
+
+
+_CLEAR_NEGATIVE_3 = _clear_negative_bounds(3.0)
+_CLEAR_NEGATIVE_2 = _clear_negative_bounds(2.0)
 
 
 @stage
