@@ -121,8 +121,9 @@ def transport_work(N, M):
 
     A tuple of 2-D arrays: the node functions and the weighted stacks of the product rule
     (node-major, ``n*n`` rows, ``n = 2N + M + 1``), the matrix products, the scratch
-    Laguerre values and the perpendicular tables of :func:`perp_tables` for ``d = 2``
-    (row 0) and ``d = 3`` (row 1).
+    Laguerre values, the perpendicular tables of :func:`perp_tables` for ``d = 2``
+    (row 0) and ``d = 3`` (row 1), and the recurrence coefficients of
+    :func:`_laguerre_chain`.
     """
     n = 2 * N + M + 1
     nn = n * n
@@ -137,12 +138,34 @@ def transport_work(N, M):
         hh[di] = h_
         t1[di] = a_.ravel()
         t2[di] = b_.ravel()
-    return (np.empty((nn, mz * N)), np.empty((nn, mz * N)), np.empty((nn, mz * N)), np.empty((nn, mz * N)),
-            np.empty((nn, N)), np.empty((nn, N)), np.empty((nn, N)), np.empty((nn, 2 * N)),
+    rec = np.empty((3, npt))
+    for k in range(npt):    # (k+1) L_{k+1} = (2k + 1/2 - y) L_k - (k - 1/2) L_{k-1}, alpha = -1/2
+        rec[0, k] = (2.0 * k + 0.5) / (k + 1.0)
+        rec[1, k] = 1.0 / (k + 1.0)
+        rec[2, k] = (k - 0.5) / (k + 1.0)
+    return (np.empty((nn, mz * N)), np.empty((nn, mz * N)), np.empty((nn, 2 * N)), np.empty((nn, 3 * N)),
             np.empty((nn, mx * N)), np.empty((nn, 2 * mx * N)), np.empty((nn, N)), np.empty((nn, 2 * N)),
-            np.empty((mz * N, N)), np.empty((mz * N, N)), np.empty((mz * N, N)), np.empty((mz * N, 2 * N)),
-            np.empty((mx * N, N)), np.empty((2 * mx * N, 2 * N)),
-            np.empty((8, max(N, M + 1))), hh, t1, t2)
+            np.empty((mz * N, 2 * N)), np.empty((mz * N, 3 * N)), np.empty((mx * N, N)), np.empty((2 * mx * N, 2 * N)),
+            np.empty((16, npt)), hh, t1, t2, rec)
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _laguerre_chain(y, n, rec, P, E, F):
+    r""":math:`P_k = L_k^{(-1/2)}(y)`, :math:`E_k = L_k^{(1/2)}(y)`, :math:`F_k = L_k^{(3/2)}(y)`
+    for ``k < n``: the three-term recurrence (Abramowitz & Stegun 22.7.12) with the
+    coefficients ``rec`` of :func:`transport_work`, then
+    :math:`L_k^{(\alpha+1)} = \sum_{i\le k} L_i^{(\alpha)}` (A&S 22.7.30) twice."""
+    P[0] = 1.0
+    E[0] = 1.0
+    F[0] = 1.0
+    if n > 1:
+        P[1] = 0.5 - y
+        E[1] = 1.5 - y
+        F[1] = 2.5 - y
+    for k in range(1, n - 1):
+        P[k + 1] = (rec[0, k] - rec[1, k] * y) * P[k] - rec[2, k] * P[k - 1]
+        E[k + 1] = E[k] + P[k + 1]
+        F[k + 1] = F[k] + E[k + 1]
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "nsz"})
@@ -179,13 +202,14 @@ def pair_transport_quadrature(d, N, M, q2, lam, VL, VM, TL, TM, work):
     r""":func:`pair_transport_families` with the work arrays ``work`` of :func:`transport_work`.
 
     The parallel integrals are sums over the ``n x n`` nodes of the product rule of
-    weighted products of one-dimensional Laguerre functions.  Every product that carries a
-    reference polynomial of the same particle is one matrix product over the nodes
+    weighted products of one-dimensional Laguerre functions.  The products that share a
+    reference polynomial and a Laguerre family are one matrix product over the nodes
     (``nodes x (orders m, i)``)^T (``nodes x j``), the weights and the reference polynomials
-    folded into the left factor, so the work is done by six BLAS calls without allocation.
+    folded into the left factor and the powers of :math:`x` into the right one, so the work
+    is done by four BLAS calls without allocation.  The Laguerre functions of the three
+    parameters at a node come from one recurrence (:func:`_laguerre_chain`).
     """
-    (LU, LW, LA0, LA12, DV, EV, TV0, TV12, LAv, LB, ZE, ZZ,
-     RU, RW, RA0, RA12, RAv, RB, sc, hh_, t1_, t2_) = work
+    AE, AF, BE, BF, LAv, LB, ZE, ZZ, RE, RF, RAv, RB, sc, hh_, t1_, t2_, rec = work
     n = 2 * N + M + 1
     mz = max(M, 1)
     mx = M + 1
@@ -200,7 +224,9 @@ def pair_transport_quadrature(d, N, M, q2, lam, VL, VM, TL, TM, work):
     inv_d = 1.0 / d
     c1d = 2.0 - 2.0 * inv_d
     ql = q * (1.0 - lam)
-    Ex, Exp, Ez, Fx, Fxp, Fz, Px, Pz = sc[0], sc[1], sc[2], sc[3], sc[4], sc[5], sc[6], sc[7]
+    Px, Ex, Fx, Pxp, Exp, Fxp, Pz, Ez, Fz = sc[0], sc[1], sc[2], sc[3], sc[4], sc[5], sc[6], sc[7], sc[8]
+    WE, WF = sc[9], sc[10]
+    DVr, TV0r, TV2r = sc[13], sc[14], sc[15]
     r = 0
     for a in range(n):
         g = HALF_X[n, a]
@@ -214,45 +240,52 @@ def pair_transport_quadrature(d, N, M, q2, lam, VL, VM, TL, TM, work):
             x2 = x * x
             xp2 = xp * xp
             z2 = z * z
-            laguerre_all(0.5, x2, N, Ex)
-            laguerre_all(0.5, xp2, N, Exp)
-            laguerre_all(0.5, z2, N, Ez)
-            laguerre_all(1.5, x2, N, Fx)
-            laguerre_all(1.5, xp2, N, Fxp)
-            laguerre_all(1.5, z2, N, Fz)
-            laguerre_all(-0.5, x2, M + 1, Px)
-            laguerre_all(-0.5, z2, M + 1, Pz)
+            _laguerre_chain(x2, npt, rec, Px, Ex, Fx)
+            _laguerre_chain(xp2, N, rec, Pxp, Exp, Fxp)
+            _laguerre_chain(z2, npt, rec, Pz, Ez, Fz)
             c1 = 2.0 * x * xp - (x2 + xp2) * inv_d
             c1l = c1d * x2
             for j in range(N):
-                dv = xp * Exp[j] - x * Ex[j]
+                xe = x * Ex[j]
+                dv = xp * Exp[j] - xe
                 tv0 = xp2 * Fxp[j] - x2 * Fx[j]
                 tv2 = Fxp[j] - Fx[j]
-                DV[r, j] = dv
-                EV[r, j] = Exp[j] - Ex[j]
-                TV0[r, j] = tv0
-                TV12[r, j] = c1 * Fxp[j] - c1l * Fx[j]
-                TV12[r, N + j] = tv2
+                BE[r, j] = x * dv
+                BE[r, N + j] = Exp[j] - Ex[j]
+                BF[r, j] = x2 * tv0
+                BF[r, N + j] = c1 * Fxp[j] - c1l * Fx[j]
+                BF[r, 2 * N + j] = tv2
                 ZE[r, j] = z * Ez[j]
                 ZZ[r, j] = z2 * Fz[j]
                 ZZ[r, N + j] = Fz[j]
-                for m in range(mx):
-                    wx = w * Px[m]
-                    LAv[r, m * N + j] = wx * dv
-                    LB[r, m * N + j] = wx * tv0
-                    LB[r, (mx + m) * N + j] = wx * tv2
-                    if m != 1:
-                        c = (m - 1 if m > 1 else 0) * N + j
-                        wz = w * Pz[m]
-                        LU[r, c] = wz * (x * Ex[j])
-                        LW[r, c] = wz * Ex[j]
-                        LA0[r, c] = wz * (x2 * Fx[j])
-                        LA12[r, c] = wz * Fx[j]
+                WE[j] = w * Ex[j]
+                WF[j] = w * Fx[j]
+                DVr[j] = w * dv
+                TV0r[j] = w * tv0
+                TV2r[j] = w * tv2
+            lav = LAv[r]
+            lb = LB[r]
+            for m in range(mx):
+                pm = Px[m]
+                o = m * N
+                o2 = (mx + m) * N
+                for j in range(N):
+                    lav[o + j] = pm * DVr[j]
+                    lb[o + j] = pm * TV0r[j]
+                    lb[o2 + j] = pm * TV2r[j]
+            ae = AE[r]
+            af = AF[r]
+            for m in range(mx):
+                if m == 1:
+                    continue
+                o = (m - 1 if m > 1 else 0) * N
+                pm = Pz[m]
+                for j in range(N):
+                    ae[o + j] = pm * WE[j]
+                    af[o + j] = pm * WF[j]
             r += 1
-    np.dot(LU.T, DV, RU)
-    np.dot(LW.T, EV, RW)
-    np.dot(LA0.T, TV0, RA0)
-    np.dot(LA12.T, TV12, RA12)
+    np.dot(AE.T, BE, RE)
+    np.dot(AF.T, BF, RF)
     np.dot(LAv.T, ZE, RAv)
     np.dot(LB.T, ZZ, RB)
     # perpendicular contractions
@@ -277,10 +310,10 @@ def pair_transport_quadrature(d, N, M, q2, lam, VL, VM, TL, TM, work):
                         aa = l - i
                         bb = k - j
                         if aa == bb:
-                            sv += hh[aa] * RU[o + i, j]
-                            st += (1.0 - inv_d) * hh[aa] * RA0[o + i, j]
-                        sv += t1[aa, bb] * RW[o + i, j]
-                        st += t1[aa, bb] * RA12[o + i, j] + (1.0 - inv_d) * t2[aa, bb] * RA12[o + i, N + j]
+                            sv += hh[aa] * RE[o + i, j]
+                            st += (1.0 - inv_d) * hh[aa] * RF[o + i, j]
+                        sv += t1[aa, bb] * RE[o + i, N + j]
+                        st += t1[aa, bb] * RF[o + i, N + j] + (1.0 - inv_d) * t2[aa, bb] * RF[o + i, 2 * N + j]
                 VL[m, k, l] = sv
                 TL[m, k, l] = st
         # particle 1 carries L_m^{(d/2-1)}(X^2) = sum_a L_a^{(-1/2)}(x^2) L_{m-a}^{(beta)}(R)
