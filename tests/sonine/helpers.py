@@ -43,7 +43,7 @@ def transport(mu, om, x1, a11, a22, a12, d, N=None, K=1, closure=CLOSURE_LINEAR,
     M = K + 1 if K >= 1 else 0
     aref = np.ascontiguousarray(a[:, : M + 1]) if M else np.ones((2, 1))
     daref = np.ascontiguousarray(da[:, : M + 1]) if M else np.zeros((2, 1))
-    cf = (np.zeros((0, 0)), 0, 0) if quadrature else CF.dense_table(d, Nc, M)
+    cf = CF.empty_table() if quadrature else CF.dense_table(d, Nc, M)
     out = np.zeros(len(TRANSPORT_OUTPUTS))
     solve_transport(float(d), Nc, scheme, M, x1, float(mu), mu12, mu21, s11, s22, a11, a22, a12,
                     h["gamma1"], h["gamma2"], h["zeta"], h["dzeta"], h["dgamma1"], h["dgamma2"],

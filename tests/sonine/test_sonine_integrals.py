@@ -167,7 +167,7 @@ def test_closed_forms_equal_quadrature(d):
     relative to the scale of the Maxwellian block, where the closed forms are used."""
     rng = np.random.default_rng(7)
     N, M = CF.N_CF, CF.M_CF
-    C, D, L = CF.dense_table(d, N, M)
+    C, D, L, R = CF.dense_table(d, N, M)
     mon = np.empty((D + 1) * (L + 1))
     for _ in range(25):
         u = rng.uniform(0.02, 0.98)
@@ -175,7 +175,7 @@ def test_closed_forms_equal_quadrature(d):
         quad = np.zeros((4, M + 1, N, N))
         pair_transport_families(float(d), N, M, u, lam, quad[0], quad[1], quad[2], quad[3])
         cf = np.zeros((4, M + 1, N, N))
-        CF.eval_transport_dense(C, D, L, N, M, u, lam, cf, mon)
+        CF.eval_transport_dense(C, D, L, R, N, M, u, lam, cf, mon)
         for f in range(4):
             scale = np.max(np.abs(quad[f, 0]))
             assert np.max(np.abs(cf[f] - quad[f])) <= 1e-12 * scale
@@ -195,7 +195,7 @@ def test_closed_forms_equal_quadrature(d):
 def _matrices(d, N, M, x1, theta, alpha, aref, use_cf=True):
     x = np.array([x1, 1 - x1])
     mu_ji = np.array([0.3, 0.7])
-    cf = CF.dense_table(d, N, M) if use_cf else (np.zeros((0, 0)), 0, 0)
+    cf = CF.dense_table(d, N, M) if use_cf else CF.empty_table()
     return collision_matrices(float(d), N, M, x, np.asarray(theta, float), np.array([1.3, 0.8]),
                               np.array([alpha[0], alpha[1]]), alpha[2], mu_ji, aref, cf, make_workspace(N, M))
 

@@ -27,7 +27,7 @@ import numba
 import numpy as np
 
 __all__ = ["N_CF", "M_CF", "K_S", "LAM_C", "LAM_MIN", "LAM_MAX", "TABLES", "eval_family", "dense_table",
-           "eval_transport_dense", "like_pair_table", "eval_like_dense", "eval_scalar_family"]
+           "empty_table", "eval_transport_dense", "like_pair_table", "eval_like_dense", "eval_scalar_family"]
 
 
 def _load():
@@ -97,14 +97,17 @@ def eval_family(index, coef, n0, n1, n2, u, lam, out):
 
 
 def dense_table(d, N, M):
-    """Dense coefficient matrix of the transport families of order ``N``, ``M`` in ``d``.
+    r"""Compact coefficient matrix of the transport families of order ``N``, ``M`` in ``d``.
 
-    Returns ``(C, D, L)``: row ``((f*(M+1) + m)*N + k)*N + l`` of ``C`` (family ``f`` in
-    VL, VM, TL, TM) holds the element's Bernstein coefficients raised to the common degree
-    ``D`` in ``u`` (degree elevation multiplies by ``(u + (1-u))^k``, positive weights) and
-    padded to degree ``L`` in ``lam - LAM_C``, flattened as ``a*(L+1) + b``; ``VM`` rows
-    still lack the factor ``pq``.  An empty ``C`` (shape (0, 0)) if ``N > N_CF`` or
-    ``M > M_CF``.  Cached.
+    Returns ``(C, D, L, R)``.  Each element of the families (VL, VM, TL, TM; element
+    ``(f, m, k, l)`` at position ``((f*(M+1) + m)*N + k)*N + l`` of ``fam.ravel()``) is a
+    polynomial of degree ``D`` in ``u`` (its Bernstein coefficients raised to the common
+    degree: degree elevation multiplies by ``(u + (1-u))^k``, positive weights) and of degree
+    ``dl <= L`` in ``lam - LAM_C``.  Only the elements that are not identically zero have a
+    row ``t`` of ``C``, holding the coefficient of :math:`u^a(1-u)^{D-a}(\lambda-\lambda_c)^b`
+    at column ``b*(D+1) + a`` (so the first ``(dl+1)(D+1)`` columns hold all of it, the
+    rest are zero); ``R[t] = (position, (dl+1)(D+1))``.  ``VM`` rows still lack the factor
+    ``pq``.  An empty ``C`` (shape (0, 0)) if ``N > N_CF`` or ``M > M_CF``.  Cached.
     """
     key = (int(d), int(N), int(M))
     if key not in _DENSE:
@@ -115,9 +118,14 @@ def dense_table(d, N, M):
 _DENSE: dict = {}
 
 
+def empty_table():
+    """The table that selects the quadrature everywhere (same types as :func:`dense_table`)."""
+    return np.zeros((0, 0)), 0, 0, np.zeros((0, 2), dtype=np.int64)
+
+
 def _dense(d, N, M):
     if N > N_CF or M > M_CF or N < 1:
-        return np.zeros((0, 0)), 0, 0
+        return empty_table()
     fams = ("VL", "VM", "TL", "TM")
     D = L = 0
     for f in fams:
@@ -125,57 +133,81 @@ def _dense(d, N, M):
         D = max(D, int(idx[: M + 1, :N, :N, 1].max()))
         L = max(L, int(idx[: M + 1, :N, :N, 2].max()))
     rows = []
+    where = []
     binom = np.array([[float(math.comb(n, i)) for i in range(D + 1)] for n in range(D + 1)])
-    for f in fams:
+    for fi, f in enumerate(fams):
         idx, co = TABLES[(d, f)]
         for m in range(M + 1):
             for k in range(N):
                 for l in range(N):
                     o, du, dl = (int(v) for v in idx[m, k, l])
                     blk = co[o:o + (du + 1) * (dl + 1)].reshape(du + 1, dl + 1)
-                    E = np.zeros((D + 1, L + 1))
+                    E = np.zeros((L + 1, D + 1))
                     kk = D - du
                     for r in range(du + 1):
                         for i in range(kk + 1):
-                            E[r + i, : dl + 1] += binom[kk, i] * blk[r]
-                    rows.append(E.ravel())
-    return np.ascontiguousarray(np.array(rows)), D, L
+                            E[: dl + 1, r + i] += binom[kk, i] * blk[r]
+                    nz = np.nonzero(E.any(axis=1))[0]
+                    if nz.size:
+                        rows.append(E.ravel())
+                        where.append((((fi * (M + 1) + m) * N + k) * N + l, (int(nz[-1]) + 1) * (D + 1)))
+    C = np.ascontiguousarray(np.array(rows))
+    return C, D, L, np.array(where, dtype=np.int64).reshape(-1, 2)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=True)
-def eval_transport_dense(C, D, L, N, M, u, lam, fam, mon):
-    """Evaluate the dense table ``C`` (:func:`dense_table`) into ``fam[4, M+1, N, N]``.
-
-    ``mon`` is a work array of length >= (D+1)(L+1).
-    """
+def _monomials(D, L, u, lam, mon):
+    r"""``mon[b*(D+1) + a]`` = :math:`u^a(1-u)^{D-a}(\lambda-\lambda_c)^b` for ``a <= D``, ``b <= L``."""
     v = 1.0 - u
     w = lam - LAM_C
     up = 1.0
     for a in range(D + 1):
-        t = up * v ** (D - a)
-        lp = t
-        for b in range(L + 1):
-            mon[a * (L + 1) + b] = lp
-            lp *= w
+        mon[a] = up
         up *= u
-    nm = (D + 1) * (L + 1)
-    _store(np.dot(C, mon[:nm]), N, M, np.sqrt(u * v), fam)
+    vp = 1.0
+    for a in range(D, -1, -1):
+        mon[a] *= vp
+        vp *= v
+    for b in range(1, L + 1):
+        for a in range(D + 1):
+            mon[b * (D + 1) + a] = mon[(b - 1) * (D + 1) + a] * w
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=True)
-def like_pair_table(C, D, L, H):
-    r"""The dense table ``C`` (:func:`dense_table`) at :math:`u = 1/2` (like particles at
-    equal temperatures), a polynomial in :math:`\lambda - \lambda_c`:
-    ``H[r(L+1) + b] = 2^{-D} sum_a C[r, a(L+1) + b]`` (every Bernstein basis function of
-    degree ``D`` is :math:`2^{-D}` at :math:`u = 1/2`); ``H`` is 1-D, of length >=
-    ``C.shape[0] (L + 1)``."""
+def eval_transport_dense(C, D, L, R, N, M, u, lam, fam, mon):
+    """Evaluate the table ``(C, D, L, R)`` (:func:`dense_table`) into ``fam[4, M+1, N, N]``.
+
+    ``mon`` is a work array of length >= (D+1)(L+1).  Each row is summed over its
+    ``R[t, 1]`` leading columns only (the others are zero).
+    """
+    _monomials(D, L, u, lam, mon)
+    flat = fam.reshape(-1)
+    flat[:] = 0.0
+    nblk = (M + 1) * N * N
+    pq = np.sqrt(u * (1.0 - u))
+    for t in range(R.shape[0]):
+        s = 0.0
+        for c in range(R[t, 1]):
+            s += C[t, c] * mon[c]
+        _put(flat, R[t, 0], s, nblk, pq)
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=True)
+def like_pair_table(C, D, L, R, H):
+    r"""The table ``(C, D, L, R)`` (:func:`dense_table`) at :math:`u = 1/2` (like particles
+    at equal temperatures), a polynomial in :math:`\lambda - \lambda_c`:
+    ``H[r(L+1) + b] = 2^{-D} sum_a C[t, b(D+1) + a]`` for the element ``r = R[t, 0]``, zero
+    for the elements without a row (every Bernstein basis function of degree ``D`` is
+    :math:`2^{-D}` at :math:`u = 1/2`); ``H`` is 1-D, of length >= ``4(M+1)N^2 (L + 1)``."""
     s = 0.5 ** D
-    for r in range(C.shape[0]):
+    H[:] = 0.0
+    for t in range(R.shape[0]):
+        r = R[t, 0]
         for b in range(L + 1):
-            t = 0.0
+            acc = 0.0
             for a in range(D + 1):
-                t += C[r, a * (L + 1) + b]
-            H[r * (L + 1) + b] = s * t
+                acc += C[t, b * (D + 1) + a]
+            H[r * (L + 1) + b] = s * acc
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=True)
@@ -189,17 +221,18 @@ def eval_like_dense(H, L, N, M, lam, fam, mon):
     for b in range(L + 1):
         mon[b] = lp
         lp *= w
-    nr = 4 * (M + 1) * N * N
-    _store(np.dot(H[: nr * (L + 1)].reshape((nr, L + 1)), mon[: L + 1]), N, M, 0.5, fam)
-
-
-@numba.njit(cache=True, error_model="numpy", fastmath=True)
-def _store(res, N, M, pq, fam):
-    """Rows of a dense evaluation into ``fam[4, M+1, N, N]``; ``VM`` rows times ``pq``."""
     flat = fam.reshape(-1)
-    nblk = (M + 1) * N * N
-    for r in range(res.shape[0]):
-        flat[r] = res[r] * pq if nblk <= r < 2 * nblk else res[r]
+    for r in range(4 * (M + 1) * N * N):
+        s = 0.0
+        for b in range(L + 1):
+            s += H[r * (L + 1) + b] * mon[b]
+        _put(flat, r, s, (M + 1) * N * N, 0.5)
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _put(flat, r, s, nblk, pq):
+    """Element ``r`` of ``fam.ravel()`` from its polynomial ``s``; ``VM`` rows times ``pq``."""
+    flat[r] = s * pq if nblk <= r < 2 * nblk else s
 
 
 @numba.njit(cache=True, error_model="numpy")

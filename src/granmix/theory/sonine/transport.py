@@ -122,12 +122,12 @@ def make_workspace(N, M):
 def _pair(d, N, M, u, lam, cf, fam, mon, work, like):
     """Families of one pair: closed forms inside their lambda window (``like``: the table
     at u = 1/2, :func:`.closed_forms.like_pair_table`, or empty), else the quadrature."""
-    C, D, L = cf
+    C, D, L, R = cf
     if C.shape[0] > 0 and LAM_MIN <= lam <= LAM_MAX:
         if like.shape[0] > 0:
             eval_like_dense(like, L, N, M, lam, fam, mon)
         else:
-            eval_transport_dense(C, D, L, N, M, u, lam, fam, mon)
+            eval_transport_dense(C, D, L, R, N, M, u, lam, fam, mon)
     else:
         pair_transport_quadrature(d, N, M, u, lam, fam[0], fam[1], fam[2], fam[3], work)
 
@@ -168,9 +168,9 @@ def collision_matrices(d, N, M, x, theta, s, alpha_self, alpha12, mu_ji, aref, c
     inv_tn = 1.0 / (1.0 - 1.0 / d)
     key = d * 1.0e6 + N * 1.0e3 + M * 10.0 + (1.0 if cf[0].shape[0] > 0 else 0.0)
     if cf[0].shape[0] > 0 and cache[2] != key:
-        if cf[0].shape[0] * (cf[2] + 1) > like.shape[0]:
+        if 4 * (M + 1) * N * N * (cf[2] + 1) > like.shape[0]:
             raise ValueError("make_workspace: like-pair table too narrow for the closed forms")
-        like_pair_table(cf[0], cf[1], cf[2], like)
+        like_pair_table(cf[0], cf[1], cf[2], cf[3], like)
     for i in range(2):
         # like collisions (q^2 = 1/2, lambda = 1 + alpha_ii) depend on alpha_ii only
         if not (cache[i] == alpha_self[i] and cache[2] == key):
