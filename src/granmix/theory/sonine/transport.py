@@ -104,18 +104,24 @@ def _norm(k, r, d):
 def make_workspace(N, M):
     """Work arrays of :func:`solve_transport` for orders ``N``, ``M`` (reuse across points).
 
-    ``(self_families, cross_families, powers, cache, quadrature, like)``: the families are
-    ``[species, family (VL, VM, TL, TM), m, k, l]``; ``cache`` holds the parameters the
-    like-particle families were computed for (they depend on :math:`\alpha_{ii}` only);
-    ``quadrature`` is :func:`.integrals.transport_work`; ``like`` holds
-    :func:`.closed_forms.like_pair_table` of the closed-form table in use.
+    ``(self_families, cross_families, powers, cache, quadrature, like, solver)``: the
+    families are ``[species, family (VL, VM, TL, TM), m, k, l]``; ``cache`` holds the
+    parameters the like-particle families were computed for (they depend on
+    :math:`\alpha_{ii}` only); ``quadrature`` is :func:`.integrals.transport_work`; ``like``
+    holds :func:`.closed_forms.like_pair_table` of the closed-form table in use; ``solver``
+    holds the per-point arrays of :func:`solve_transport`: the species parameters
+    ``(8, 2)``, the collision matrices ``(2, 2N, 2N)``, the sources ``(4, 2N)`` and the
+    Laguerre values ``(4, N + M + 2)`` of :func:`source_vectors`, the linear systems
+    ``(8, 4N^2)`` and their right-hand sides ``(12, 2N)``.
     """
     fs = np.empty((2, 4, M + 1, N, N))
     fc = np.empty((2, 4, M + 1, N, N))
     mon = np.empty(4 * (2 * N + M + 4) ** 2)
     cache = np.full(6, np.nan)
     like = np.empty(4 * (M + 1) * N * N * (2 * N + M + 4))
-    return fs, fc, mon, cache, transport_work(N, M), like
+    solver = (np.empty((8, 2)), np.empty((2, 2 * N, 2 * N)), np.empty((4, 2 * N)), np.empty((4, N + M + 2)),
+              np.empty((8, 4 * N * N)), np.empty((12, 2 * N)))
+    return fs, fc, mon, cache, transport_work(N, M), like, solver
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -159,11 +165,12 @@ def collision_matrices(d, N, M, x, theta, s, alpha_self, alpha12, mu_ji, aref, c
     cf : tuple
         ``closed_forms.dense_table(d, N, M)``; if empty the quadrature is used.
     ws : tuple
-        Work arrays from :func:`make_workspace` (``N``, ``M`` as here).
+        Work arrays from :func:`make_workspace` (``N``, ``M`` as here); the matrices
+        returned are two of them (overwritten by the next call).
     """
-    fs, fc, mon, cache, work, like = ws
-    LV = np.zeros((2 * N, 2 * N))
-    LT = np.zeros((2 * N, 2 * N))
+    fs, fc, mon, cache, work, like, solver = ws
+    LV = solver[1][0]   # every entry is set below
+    LT = solver[1][1]
     sp = 2.0 * math.pi ** ((d - 1.0) / 2.0) / math.gamma(d / 2.0)  # |S^{d-1}| / sqrt(pi)
     inv_tn = 1.0 / (1.0 - 1.0 / d)
     key = d * 1.0e6 + N * 1.0e3 + M * 10.0 + (1.0 if cf[0].shape[0] > 0 else 0.0)
@@ -216,7 +223,7 @@ def collision_matrices(d, N, M, x, theta, s, alpha_self, alpha12, mu_ji, aref, c
 
 
 @numba.njit(cache=True, error_model="numpy")
-def source_vectors(d, N, M, x, gamma, theta, dgamma, mass_over_mbar, aref, daref, qx, qw):
+def source_vectors(d, N, M, x, gamma, theta, dgamma, mass_over_mbar, aref, daref, qx, qw, sw):
     r"""Reduced sources of the four problems, each of length 2N (rows as in the matrices).
 
     .. math::
@@ -230,17 +237,21 @@ def source_vectors(d, N, M, x, gamma, theta, dgamma, mass_over_mbar, aref, daref
 
     with :math:`Y\sim\mathrm{Gamma}(d/2)`, :math:`L_k = L_k^{(d/2)}`,
     :math:`\Pi_i(y) = \sum_m a_{m,i}L_m^{(d/2-1)}(y)`, evaluated by a Gauss rule exact for
-    these polynomials.
+    these polynomials.  ``sw = (S, Lag)`` are work arrays of shapes ``(4, >= 2N)`` and
+    ``(4, >= max(N, M) + 1)`` (:func:`make_workspace`); the four sources returned are the
+    rows of ``S``.
     """
     n = min(N + M + 4, qx.shape[0] - 1)
-    SA = np.zeros(2 * N)
-    SB = np.zeros(2 * N)
-    SC = np.zeros(2 * N)
-    SD = np.zeros(2 * N)
-    Lv = np.empty(N + 1)
-    Lt = np.empty(N + 1)
-    Lm = np.empty(M + 1)
-    dLm = np.empty(M + 1)
+    S, Lag = sw
+    SA = S[0, : 2 * N]
+    SB = S[1, : 2 * N]
+    SC = S[2, : 2 * N]
+    SD = S[3, : 2 * N]
+    S[:, :] = 0.0
+    Lv = Lag[0]
+    Lt = Lag[1]
+    Lm = Lag[2]
+    dLm = Lag[3]
     for i in range(2):
         dln_n = 1.0 / x[0] if i == 0 else -1.0 / x[1]
         dln_g = dgamma[i] / gamma[i]
@@ -278,15 +289,15 @@ def source_vectors(d, N, M, x, gamma, theta, dgamma, mass_over_mbar, aref, daref
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _time_matrix(N, s_x, r):
-    """Projected (T d_T + p d_p): diag (s_x + k + r), sub-diagonal -k, per species block."""
-    D = np.zeros((2 * N, 2 * N))
+def _cooling_operator(L, N, zeta, s_x, r, shift, out):
+    """``out = L - zeta T - shift zeta I`` with ``T`` the projected (T d_T + p d_p): diagonal
+    (s_x + k + r), sub-diagonal -k, per species block."""
+    out[:, :] = L
     for i in range(2):
         for k in range(N):
-            D[i * N + k, i * N + k] = s_x + k + r
+            out[i * N + k, i * N + k] = (L[i * N + k, i * N + k] - zeta * (s_x + k + r)) - shift * zeta
             if k >= 1:
-                D[i * N + k, i * N + k - 1] = -k
-    return D
+                out[i * N + k, i * N + k - 1] = L[i * N + k, i * N + k - 1] - zeta * (-k)
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -377,43 +388,57 @@ def solve_transport(d, N, scheme, M, x1, mass_ratio, mu12, mu21, s11, s22, alpha
         through infinity between the elastic-like operator and the cooling one) or the
         solution is not finite.
     """
-    x = np.array([x1, 1.0 - x1])
-    g = np.array([gamma1, gamma2])
-    theta = np.array([1.0 / (mu21 * gamma1), 1.0 / (mu12 * gamma2)])
-    s = np.array([s11, s22])
-    alpha_self = np.array([alpha11, alpha22])
-    mu_ji = np.array([mu21, mu12])
-    dg = np.array([dgamma1, dgamma2])
+    par, _, srcw, lagw, sysw, vecw = ws[6]
+    x, g, theta, s, alpha_self, mu_ji, dg, mom = par[0], par[1], par[2], par[3], par[4], par[5], par[6], par[7]
+    x[0] = x1
+    x[1] = 1.0 - x1
+    g[0] = gamma1
+    g[1] = gamma2
+    theta[0] = 1.0 / (mu21 * gamma1)
+    theta[1] = 1.0 / (mu12 * gamma2)
+    s[0] = s11
+    s[1] = s22
+    alpha_self[0] = alpha11
+    alpha_self[1] = alpha22
+    mu_ji[0] = mu21
+    mu_ji[1] = mu12
+    dg[0] = dgamma1
+    dg[1] = dgamma2
     mbar = x1 * mass_ratio + (1.0 - x1)
-    mom = np.array([mass_ratio / mbar, 1.0 / mbar])
+    mom[0] = mass_ratio / mbar
+    mom[1] = 1.0 / mbar
     Nv = 2 if scheme == SCHEME_GMD06 else N
     Nt = 1 if scheme == SCHEME_GMD06 else N
     Nc = max(Nv, Nt)
     di = 1 if d == 3.0 else 0
     LVc, LTc = collision_matrices(d, Nc, M, x, theta, s, alpha_self, alpha12, mu_ji, aref, cf, ws)
-    SAc, SBc, SCc, SDc = source_vectors(d, Nc, M, x, g, theta, dg, mom, aref, daref, SRC_X[di], SRC_W[di])
+    SAc, SBc, SCc, SDc = source_vectors(d, Nc, M, x, g, theta, dg, mom, aref, daref, SRC_X[di], SRC_W[di],
+                                        (srcw, lagw))
+    nv = 2 * Nv
+    nt = 2 * Nt
+    LV, LT, L0, T0, M1, M2, MA, MD = (sysw[0, : nv * nv].reshape((nv, nv)), sysw[1, : nt * nt].reshape((nt, nt)),
+                                      sysw[2, : nv * nv].reshape((nv, nv)), sysw[3, : nt * nt].reshape((nt, nt)),
+                                      sysw[4, : nv * nv].reshape((nv, nv)), sysw[5, : nv * nv].reshape((nv, nv)),
+                                      sysw[6, : nv * nv].reshape((nv, nv)), sysw[7, : nt * nt].reshape((nt, nt)))
+    SA, SB, SC, SD, tmp, tmpt, r1, r2, c, b, a, dd = (vecw[0, :nv], vecw[1, :nv], vecw[2, :nv], vecw[3, :nt],
+                                                      vecw[4, :nv], vecw[5, :nt], vecw[6, :nv], vecw[7, :nv],
+                                                      vecw[8, :nv], vecw[9, :nv], vecw[10, :nv], vecw[11, :nt])
     # restrict to the orders of each problem
-    LV = np.empty((2 * Nv, 2 * Nv))
     for i in range(2):
         for k in range(Nv):
             for j in range(2):
                 for l in range(Nv):
                     LV[i * Nv + k, j * Nv + l] = LVc[i * Nc + k, j * Nc + l]
-    LT = np.empty((2 * Nt, 2 * Nt))
     for i in range(2):
         for k in range(Nt):
             for j in range(2):
                 for l in range(Nt):
                     LT[i * Nt + k, j * Nt + l] = LTc[i * Nc + k, j * Nc + l]
-    SA = np.empty(2 * Nv)
-    SB = np.empty(2 * Nv)
-    SC = np.empty(2 * Nv)
     for i in range(2):
         for k in range(Nv):
             SA[i * Nv + k] = SAc[i * Nc + k]
             SB[i * Nv + k] = SBc[i * Nc + k]
             SC[i * Nv + k] = SCc[i * Nc + k]
-    SD = np.empty(2 * Nt)
     for i in range(2):
         for k in range(Nt):
             SD[i * Nt + k] = SDc[i * Nc + k]
@@ -425,33 +450,33 @@ def solve_transport(d, N, scheme, M, x1, mass_ratio, mu12, mu21, s11, s22, alpha
     w1 = x1 * gamma1
     w2 = (1.0 - x1) * gamma2
     # reference operators without the cooling terms (singularity test)
-    L0 = LV.copy()
-    tmp = np.zeros(2 * Nv)
+    L0[:, :] = LV
+    tmp[:] = 0.0
     _constrain(L0, tmp, Nv, w1, w2, 0)
     sign_v = _lu_solve(L0, tmp)
-    T0 = LT.copy()
-    tmp = np.zeros(2 * Nt)
-    sign_t = _lu_solve(T0, tmp)
-    TA = _time_matrix(Nv, -0.5, 1.0)
-    TB = _time_matrix(Nv, -1.5, 1.0)
+    T0[:, :] = LT
+    tmpt[:] = 0.0
+    sign_t = _lu_solve(T0, tmpt)
     # (B, C): with X = L - zeta T_B - 2 zeta, the coupled system [[X, -zeta], [zeta/2, X + 3zeta/2]]
     # decouples into (X + zeta)(b + 2c) = S_B + 2 S_C and (X + zeta/2)(b + c) = S_B + S_C
-    M1 = LV - zeta * TB - zeta * np.eye(2 * Nv)
-    r1 = SB + 2.0 * SC
+    _cooling_operator(LV, Nv, zeta, -1.5, 1.0, 1.0, M1)
+    for r in range(nv):
+        r1[r] = SB[r] + 2.0 * SC[r]
+        r2[r] = SB[r] + SC[r]
     _constrain(M1, r1, Nv, w1, w2, 0)
     sg1 = _lu_solve(M1, r1)
-    M2 = LV - zeta * TB - 1.5 * zeta * np.eye(2 * Nv)
-    r2 = SB + SC
+    _cooling_operator(LV, Nv, zeta, -1.5, 1.0, 1.5, M2)
     _constrain(M2, r2, Nv, w1, w2, 0)
     sg2 = _lu_solve(M2, r2)
-    c = r1 - r2
-    b = 2.0 * r2 - r1
-    MA = LV - zeta * TA
-    a = SA + dzeta * (b + c)
+    for r in range(nv):
+        c[r] = r1[r] - r2[r]
+        b[r] = 2.0 * r2[r] - r1[r]
+        a[r] = SA[r] + dzeta * (b[r] + c[r])
+    _cooling_operator(LV, Nv, zeta, -0.5, 1.0, 0.0, MA)
     _constrain(MA, a, Nv, w1, w2, 0)
     sga = _lu_solve(MA, a)
-    MD = LT - zeta * _time_matrix(Nt, -1.5, 2.0)
-    dd = SD.copy()
+    _cooling_operator(LT, Nt, zeta, -1.5, 2.0, 0.0, MD)
+    dd[:] = SD
     sgd = _lu_solve(MD, dd)
     vec_bad = sga != sign_v
     heat_bad = sg1 != sign_v or sg2 != sign_v
