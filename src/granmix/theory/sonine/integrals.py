@@ -120,10 +120,10 @@ def transport_work(N, M):
     """Work arrays of :func:`pair_transport_quadrature` for orders ``N``, ``M`` (any ``d``).
 
     A tuple of 2-D arrays: the node functions and the weighted stacks of the product rule
-    (node-major, ``n*n`` rows, ``n = 2N + M + 1``), the matrix products, the scratch
-    Laguerre values, the perpendicular tables of :func:`perp_tables` for ``d = 2``
-    (row 0) and ``d = 3`` (row 1), and the recurrence coefficients of
-    :func:`_laguerre_chain`.
+    (function-major: one row per function, ``n*n`` columns, ``n = 2N + M + 1``), the matrix
+    products, the node coordinates and the Laguerre values at the nodes, the perpendicular
+    tables of :func:`perp_tables` for ``d = 2`` (row 0) and ``d = 3`` (row 1), and the
+    recurrence coefficients of :func:`_laguerre_chain`.
     """
     n = 2 * N + M + 1
     nn = n * n
@@ -143,29 +143,42 @@ def transport_work(N, M):
         rec[0, k] = (2.0 * k + 0.5) / (k + 1.0)
         rec[1, k] = 1.0 / (k + 1.0)
         rec[2, k] = (k - 0.5) / (k + 1.0)
-    return (np.empty((nn, mz * N)), np.empty((nn, mz * N)), np.empty((nn, 2 * N)), np.empty((nn, 3 * N)),
-            np.empty((nn, mx * N)), np.empty((nn, 2 * mx * N)), np.empty((nn, N)), np.empty((nn, 2 * N)),
+    return (np.empty((mz * N, nn)), np.empty((mz * N, nn)), np.empty((2 * N, nn)), np.empty((3 * N, nn)),
+            np.empty((mx * N, nn)), np.empty((2 * mx * N, nn)), np.empty((N, nn)), np.empty((2 * N, nn)),
             np.empty((mz * N, 2 * N)), np.empty((mz * N, 3 * N)), np.empty((mx * N, N)), np.empty((2 * mx * N, 2 * N)),
-            np.empty((16, npt)), hh, t1, t2, rec)
+            np.empty((12, nn)), np.empty((9 * npt, nn)), hh, t1, t2, rec)
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
 def _laguerre_chain(y, n, rec, P, E, F):
     r""":math:`P_k = L_k^{(-1/2)}(y)`, :math:`E_k = L_k^{(1/2)}(y)`, :math:`F_k = L_k^{(3/2)}(y)`
-    for ``k < n``: the three-term recurrence (Abramowitz & Stegun 22.7.12) with the
-    coefficients ``rec`` of :func:`transport_work`, then
-    :math:`L_k^{(\alpha+1)} = \sum_{i\le k} L_i^{(\alpha)}` (A&S 22.7.30) twice."""
-    P[0] = 1.0
-    E[0] = 1.0
-    F[0] = 1.0
+    for ``k < n`` at every node (``y``, row ``k`` of ``P``, ``E``, ``F``: the values at the
+    nodes): the three-term recurrence (Abramowitz & Stegun 22.7.12) with the coefficients
+    ``rec`` of :func:`transport_work`, then :math:`L_k^{(\alpha+1)} = \sum_{i\le k}
+    L_i^{(\alpha)}` (A&S 22.7.30) twice."""
+    nn = y.shape[0]
+    for r in range(nn):
+        P[0, r] = 1.0
+        E[0, r] = 1.0
+        F[0, r] = 1.0
     if n > 1:
-        P[1] = 0.5 - y
-        E[1] = 1.5 - y
-        F[1] = 2.5 - y
+        for r in range(nn):
+            P[1, r] = 0.5 - y[r]
+            E[1, r] = 1.5 - y[r]
+            F[1, r] = 2.5 - y[r]
     for k in range(1, n - 1):
-        P[k + 1] = (rec[0, k] - rec[1, k] * y) * P[k] - rec[2, k] * P[k - 1]
-        E[k + 1] = E[k] + P[k + 1]
-        F[k + 1] = F[k] + E[k + 1]
+        a = rec[0, k]
+        b = rec[1, k]
+        c = rec[2, k]
+        p0, p1, p2 = P[k - 1], P[k], P[k + 1]
+        for r in range(nn):
+            p2[r] = (a - b * y[r]) * p1[r] - c * p0[r]
+        e1, e2 = E[k], E[k + 1]
+        for r in range(nn):
+            e2[r] = e1[r] + p2[r]
+        f1, f2 = F[k], F[k + 1]
+        for r in range(nn):
+            f2[r] = f1[r] + e2[r]
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "nsz"})
@@ -204,13 +217,16 @@ def pair_transport_quadrature(d, N, M, q2, lam, VL, VM, TL, TM, work):
     The parallel integrals are sums over the ``n x n`` nodes of the product rule of
     weighted products of one-dimensional Laguerre functions.  The products that share a
     reference polynomial and a Laguerre family are one matrix product over the nodes
-    (``nodes x (orders m, i)``)^T (``nodes x j``), the weights and the reference polynomials
+    (``(orders m, i) x nodes``) (``j x nodes``)^T, the weights and the reference polynomials
     folded into the left factor and the powers of :math:`x` into the right one, so the work
-    is done by four BLAS calls without allocation.  The Laguerre functions of the three
-    parameters at a node come from one recurrence (:func:`_laguerre_chain`).
+    is done by four BLAS calls without allocation.  Every function is a row of values at
+    the nodes, computed by loops over the nodes with one output each (vectorized); the
+    Laguerre functions of the three parameters come from one recurrence
+    (:func:`_laguerre_chain`).
     """
-    AE, AF, BE, BF, LAv, LB, ZE, ZZ, RE, RF, RAv, RB, sc, hh_, t1_, t2_, rec = work
+    AE, AF, BE, BF, LAv, LB, ZE, ZZ, RE, RF, RAv, RB, nd, lg, hh_, t1_, t2_, rec = work
     n = 2 * N + M + 1
+    nn = n * n
     mz = max(M, 1)
     mx = M + 1
     q = np.sqrt(q2)
@@ -224,70 +240,76 @@ def pair_transport_quadrature(d, N, M, q2, lam, VL, VM, TL, TM, work):
     inv_d = 1.0 / d
     c1d = 2.0 - 2.0 * inv_d
     ql = q * (1.0 - lam)
-    Px, Ex, Fx, Pxp, Exp, Fxp, Pz, Ez, Fz = sc[0], sc[1], sc[2], sc[3], sc[4], sc[5], sc[6], sc[7], sc[8]
-    WE, WF = sc[9], sc[10]
-    DVr, TV0r, TV2r = sc[13], sc[14], sc[15]
-    r = 0
+    X, Z, XP, W, X2, XP2, Z2, C1, C1L, DV, TV0 = nd[0], nd[1], nd[2], nd[3], nd[4], nd[5], nd[6], nd[7], nd[8], nd[9], nd[10]
+    Px, Ex, Fx = lg[0:npt], lg[npt:2 * npt], lg[2 * npt:3 * npt]
+    Pxp, Exp, Fxp = lg[3 * npt:4 * npt], lg[4 * npt:5 * npt], lg[5 * npt:6 * npt]
+    Pz, Ez, Fz = lg[6 * npt:7 * npt], lg[7 * npt:8 * npt], lg[8 * npt:9 * npt]
     for a in range(n):
         g = HALF_X[n, a]
         wg = HALF_W[n, a]
         for b in range(n):
             hv = HERM_X[n, b]
-            w = wg * HERM_W[n, b]
-            x = q * g + p * hv
-            z = -p * g + q * hv
-            xp = ql * g + p * hv
-            x2 = x * x
-            xp2 = xp * xp
-            z2 = z * z
-            _laguerre_chain(x2, npt, rec, Px, Ex, Fx)
-            _laguerre_chain(xp2, N, rec, Pxp, Exp, Fxp)
-            _laguerre_chain(z2, npt, rec, Pz, Ez, Fz)
-            c1 = 2.0 * x * xp - (x2 + xp2) * inv_d
-            c1l = c1d * x2
-            for j in range(N):
-                xe = x * Ex[j]
-                dv = xp * Exp[j] - xe
-                tv0 = xp2 * Fxp[j] - x2 * Fx[j]
-                tv2 = Fxp[j] - Fx[j]
-                BE[r, j] = x * dv
-                BE[r, N + j] = Exp[j] - Ex[j]
-                BF[r, j] = x2 * tv0
-                BF[r, N + j] = c1 * Fxp[j] - c1l * Fx[j]
-                BF[r, 2 * N + j] = tv2
-                ZE[r, j] = z * Ez[j]
-                ZZ[r, j] = z2 * Fz[j]
-                ZZ[r, N + j] = Fz[j]
-                WE[j] = w * Ex[j]
-                WF[j] = w * Fx[j]
-                DVr[j] = w * dv
-                TV0r[j] = w * tv0
-                TV2r[j] = w * tv2
-            lav = LAv[r]
-            lb = LB[r]
-            for m in range(mx):
-                pm = Px[m]
-                o = m * N
-                o2 = (mx + m) * N
-                for j in range(N):
-                    lav[o + j] = pm * DVr[j]
-                    lb[o + j] = pm * TV0r[j]
-                    lb[o2 + j] = pm * TV2r[j]
-            ae = AE[r]
-            af = AF[r]
-            for m in range(mx):
-                if m == 1:
-                    continue
+            r = a * n + b
+            W[r] = wg * HERM_W[n, b]
+            X[r] = q * g + p * hv
+            Z[r] = -p * g + q * hv
+            XP[r] = ql * g + p * hv
+    for r in range(nn):
+        X2[r] = X[r] * X[r]
+    for r in range(nn):
+        XP2[r] = XP[r] * XP[r]
+    for r in range(nn):
+        Z2[r] = Z[r] * Z[r]
+    for r in range(nn):
+        C1[r] = 2.0 * X[r] * XP[r] - (X2[r] + XP2[r]) * inv_d
+    for r in range(nn):
+        C1L[r] = c1d * X2[r]
+    _laguerre_chain(X2, npt, rec, Px, Ex, Fx)
+    _laguerre_chain(XP2, N, rec, Pxp, Exp, Fxp)
+    _laguerre_chain(Z2, npt, rec, Pz, Ez, Fz)
+    for j in range(N):
+        be0, be1, bf0, bf1, bf2 = BE[j], BE[N + j], BF[j], BF[N + j], BF[2 * N + j]
+        ze, zz0, zz1 = ZE[j], ZZ[j], ZZ[N + j]
+        ex, exp_, fx, fxp, ez, fz = Ex[j], Exp[j], Fx[j], Fxp[j], Ez[j], Fz[j]
+        # one output per loop: few runtime alias checks, so that each loop is vectorized
+        for r in range(nn):
+            DV[r] = XP[r] * exp_[r] - X[r] * ex[r]
+        for r in range(nn):
+            TV0[r] = XP2[r] * fxp[r] - X2[r] * fx[r]
+        for r in range(nn):
+            be0[r] = X[r] * DV[r]
+        for r in range(nn):
+            be1[r] = exp_[r] - ex[r]
+        for r in range(nn):
+            bf0[r] = X2[r] * TV0[r]
+        for r in range(nn):
+            bf1[r] = C1[r] * fxp[r] - C1L[r] * fx[r]
+        for r in range(nn):
+            bf2[r] = fxp[r] - fx[r]
+        for r in range(nn):
+            ze[r] = Z[r] * ez[r]
+        for r in range(nn):
+            zz0[r] = Z2[r] * fz[r]
+        zz1[:] = fz
+        for m in range(mx):
+            lav, lb0, lb2, px = LAv[m * N + j], LB[m * N + j], LB[(mx + m) * N + j], Px[m]
+            for r in range(nn):
+                lav[r] = (W[r] * px[r]) * DV[r]
+            for r in range(nn):
+                lb0[r] = (W[r] * px[r]) * TV0[r]
+            for r in range(nn):
+                lb2[r] = (W[r] * px[r]) * bf2[r]
+            if m != 1:
                 o = (m - 1 if m > 1 else 0) * N
-                pm = Pz[m]
-                for j in range(N):
-                    ae[o + j] = pm * WE[j]
-                    af[o + j] = pm * WF[j]
-            r += 1
-    np.dot(AE.T, BE, RE)
-    np.dot(AF.T, BF, RF)
-    np.dot(LAv.T, ZE, RAv)
-    np.dot(LB.T, ZZ, RB)
+                ae, af, pz = AE[o + j], AF[o + j], Pz[m]
+                for r in range(nn):
+                    ae[r] = (W[r] * pz[r]) * ex[r]
+                for r in range(nn):
+                    af[r] = (W[r] * pz[r]) * fx[r]
+    np.dot(AE, BE.T, RE)
+    np.dot(AF, BF.T, RF)
+    np.dot(LAv, ZE.T, RAv)
+    np.dot(LB, ZZ.T, RB)
     # perpendicular contractions
     s1_0 = beta + 1.0      # E[R L_0] ;  E[R L_1] = -(beta + 1)
     c_tm = 1.0 / (d - 1.0) - inv_d
