@@ -189,25 +189,28 @@ def eval_transport_dense(C, D, L, R, N, M, u, lam, fam, mon):
         s = 0.0
         for c in range(R[t, 1]):
             s += C[t, c] * mon[c]
-        _put(flat, R[t, 0], s, nblk, pq)
+        r = R[t, 0]
+        flat[r] = s * pq if nblk <= r < 2 * nblk else s    # VM rows times pq
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=True)
-def like_pair_table(C, D, L, R, H):
+def like_pair_table(C, D, L, R, N, M, H):
     r"""The table ``(C, D, L, R)`` (:func:`dense_table`) at :math:`u = 1/2` (like particles
     at equal temperatures), a polynomial in :math:`\lambda - \lambda_c`:
-    ``H[r(L+1) + b] = 2^{-D} sum_a C[t, b(D+1) + a]`` for the element ``r = R[t, 0]``, zero
+    ``H[b n_r + r] = 2^{-D} sum_a C[t, b(D+1) + a]`` for the element ``r = R[t, 0]``, zero
     for the elements without a row (every Bernstein basis function of degree ``D`` is
-    :math:`2^{-D}` at :math:`u = 1/2`); ``H`` is 1-D, of length >= ``4(M+1)N^2 (L + 1)``."""
+    :math:`2^{-D}` at :math:`u = 1/2`); ``n_r = 4(M+1)N^2``, ``H`` is 1-D, of length >=
+    ``n_r (L + 1)``."""
     s = 0.5 ** D
-    H[:] = 0.0
+    nr = 4 * (M + 1) * N * N
+    H[: nr * (L + 1)] = 0.0
     for t in range(R.shape[0]):
         r = R[t, 0]
         for b in range(L + 1):
             acc = 0.0
             for a in range(D + 1):
                 acc += C[t, b * (D + 1) + a]
-            H[r * (L + 1) + b] = s * acc
+            H[b * nr + r] = s * acc
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=True)
@@ -222,17 +225,15 @@ def eval_like_dense(H, L, N, M, lam, fam, mon):
         mon[b] = lp
         lp *= w
     flat = fam.reshape(-1)
-    for r in range(4 * (M + 1) * N * N):
-        s = 0.0
-        for b in range(L + 1):
-            s += H[r * (L + 1) + b] * mon[b]
-        _put(flat, r, s, (M + 1) * N * N, 0.5)
-
-
-@numba.njit(cache=True, error_model="numpy", inline="always")
-def _put(flat, r, s, nblk, pq):
-    """Element ``r`` of ``fam.ravel()`` from its polynomial ``s``; ``VM`` rows times ``pq``."""
-    flat[r] = s * pq if nblk <= r < 2 * nblk else s
+    nr = 4 * (M + 1) * N * N
+    flat[:] = 0.0
+    for b in range(L + 1):      # contiguous in the elements: vectorized
+        mb = mon[b]
+        for r in range(nr):
+            flat[r] += H[b * nr + r] * mb
+    nblk = (M + 1) * N * N
+    for r in range(nblk, 2 * nblk):
+        flat[r] *= 0.5
 
 
 @numba.njit(cache=True, error_model="numpy")

@@ -110,16 +110,17 @@ def make_workspace(N, M):
     :math:`\alpha_{ii}` only); ``quadrature`` is :func:`.integrals.transport_work`; ``like``
     holds :func:`.closed_forms.like_pair_table` of the closed-form table in use; ``solver``
     holds the per-point arrays of :func:`solve_transport`: the species parameters
-    ``(8, 2)``, the collision matrices ``(2, 2N, 2N)``, the sources ``(4, 2N)`` and the
-    Laguerre values ``(4, N + M + 2)`` of :func:`source_vectors`, the linear systems
-    ``(8, 4N^2)`` and their right-hand sides ``(12, 2N)``.
+    ``(8, 2)``, the collision matrices ``(2, 2N, 2N)``, the work arrays of
+    :func:`source_vectors`, the linear systems ``(8, 4N^2)`` and their right-hand sides
+    ``(12, 2N)``.
     """
     fs = np.empty((2, 4, M + 1, N, N))
     fc = np.empty((2, 4, M + 1, N, N))
     mon = np.empty(4 * (2 * N + M + 4) ** 2)
     cache = np.full(6, np.nan)
     like = np.empty(4 * (M + 1) * N * N * (2 * N + M + 4))
-    solver = (np.empty((8, 2)), np.empty((2, 2 * N, 2 * N)), np.empty((4, 2 * N)), np.empty((4, N + M + 2)),
+    solver = (np.empty((8, 2)), np.empty((2, 2 * N, 2 * N)),
+              (np.empty((4, 2 * N)), np.empty((N + M + 4, 4, N + M + 2)), np.empty((2, N)), np.full(1, np.nan)),
               np.empty((8, 4 * N * N)), np.empty((12, 2 * N)))
     return fs, fc, mon, cache, transport_work(N, M), like, solver
 
@@ -177,7 +178,7 @@ def collision_matrices(d, N, M, x, theta, s, alpha_self, alpha12, mu_ji, aref, c
     if cf[0].shape[0] > 0 and cache[2] != key:
         if 4 * (M + 1) * N * N * (cf[2] + 1) > like.shape[0]:
             raise ValueError("make_workspace: like-pair table too narrow for the closed forms")
-        like_pair_table(cf[0], cf[1], cf[2], cf[3], like)
+        like_pair_table(cf[0], cf[1], cf[2], cf[3], N, M, like)
     for i in range(2):
         # like collisions (q^2 = 1/2, lambda = 1 + alpha_ii) depend on alpha_ii only
         if not (cache[i] == alpha_self[i] and cache[2] == key):
@@ -237,21 +238,31 @@ def source_vectors(d, N, M, x, gamma, theta, dgamma, mass_over_mbar, aref, daref
 
     with :math:`Y\sim\mathrm{Gamma}(d/2)`, :math:`L_k = L_k^{(d/2)}`,
     :math:`\Pi_i(y) = \sum_m a_{m,i}L_m^{(d/2-1)}(y)`, evaluated by a Gauss rule exact for
-    these polynomials.  ``sw = (S, Lag)`` are work arrays of shapes ``(4, >= 2N)`` and
-    ``(4, >= max(N, M) + 1)`` (:func:`make_workspace`); the four sources returned are the
-    rows of ``S``.
+    these polynomials.  ``sw = (S, Lag, nrm, key)`` are work arrays (:func:`make_workspace`)
+    of shapes ``(4, >= 2N)``, ``(>= N + M + 4, 4, >= max(N, M) + 1)``, ``(2, >= N)`` and
+    ``(1,)``: the four sources returned are the rows of ``S``; ``Lag`` and ``nrm`` hold the
+    Laguerre functions at the nodes of the rule ``qx`` and the norms, computed when ``key``
+    is not the code of ``(d, N, M)`` (the rule must be the same for the same ``d``).
     """
     n = min(N + M + 4, qx.shape[0] - 1)
-    S, Lag = sw
+    S, Lag, nrm, key = sw
     SA = S[0, : 2 * N]
     SB = S[1, : 2 * N]
     SC = S[2, : 2 * N]
     SD = S[3, : 2 * N]
     S[:, :] = 0.0
-    Lv = Lag[0]
-    Lt = Lag[1]
-    Lm = Lag[2]
-    dLm = Lag[3]
+    k_dnm = d * 1.0e6 + N * 1.0e3 + M
+    if key[0] != k_dnm:     # the Laguerre functions at the nodes and the norms depend on (d, N, M) only
+        for a in range(n):
+            y = qx[n, a]
+            laguerre_all(d / 2.0, y, N + 1, Lag[a, 0])
+            laguerre_all(d / 2.0 + 1.0, y, N + 1, Lag[a, 1])
+            laguerre_all(d / 2.0 - 1.0, y, M + 1, Lag[a, 2])
+            laguerre_all(d / 2.0, y, M + 1, Lag[a, 3])   # dL_m^(a)/dy = -L_{m-1}^(a+1)
+        for k in range(N):
+            nrm[0, k] = _norm(k, 1, d)
+            nrm[1, k] = _norm(k, 2, d)
+        key[0] = k_dnm
     for i in range(2):
         dln_n = 1.0 / x[0] if i == 0 else -1.0 / x[1]
         dln_g = dgamma[i] / gamma[i]
@@ -259,10 +270,10 @@ def source_vectors(d, N, M, x, gamma, theta, dgamma, mass_over_mbar, aref, daref
         for a in range(n):
             y = qx[n, a]
             w = qw[n, a]
-            laguerre_all(d / 2.0, y, N + 1, Lv)
-            laguerre_all(d / 2.0 + 1.0, y, N + 1, Lt)
-            laguerre_all(d / 2.0 - 1.0, y, M + 1, Lm)
-            laguerre_all(d / 2.0, y, M + 1, dLm)   # dL_m^(a)/dy = -L_{m-1}^(a+1)
+            Lv = Lag[a, 0]
+            Lt = Lag[a, 1]
+            Lm = Lag[a, 2]
+            dLm = Lag[a, 3]
             Pi = 0.0
             dPi = 0.0
             dA = 0.0
@@ -281,10 +292,10 @@ def source_vectors(d, N, M, x, gamma, theta, dgamma, mass_over_mbar, aref, daref
                 SD[i * N + k] += w * 2.0 * theta[i] * y * y * Lt[k] * (dPi - Pi)
     for i in range(2):
         for k in range(N):
-            SA[i * N + k] /= _norm(k, 1, d)
-            SB[i * N + k] /= _norm(k, 1, d)
-            SC[i * N + k] /= _norm(k, 1, d)
-            SD[i * N + k] /= _norm(k, 2, d)
+            SA[i * N + k] /= nrm[0, k]
+            SB[i * N + k] /= nrm[0, k]
+            SC[i * N + k] /= nrm[0, k]
+            SD[i * N + k] /= nrm[1, k]
     return SA, SB, SC, SD
 
 
@@ -388,7 +399,7 @@ def solve_transport(d, N, scheme, M, x1, mass_ratio, mu12, mu21, s11, s22, alpha
         through infinity between the elastic-like operator and the cooling one) or the
         solution is not finite.
     """
-    par, _, srcw, lagw, sysw, vecw = ws[6]
+    par, _, srcw, sysw, vecw = ws[6]
     x, g, theta, s, alpha_self, mu_ji, dg, mom = par[0], par[1], par[2], par[3], par[4], par[5], par[6], par[7]
     x[0] = x1
     x[1] = 1.0 - x1
@@ -412,8 +423,7 @@ def solve_transport(d, N, scheme, M, x1, mass_ratio, mu12, mu21, s11, s22, alpha
     Nc = max(Nv, Nt)
     di = 1 if d == 3.0 else 0
     LVc, LTc = collision_matrices(d, Nc, M, x, theta, s, alpha_self, alpha12, mu_ji, aref, cf, ws)
-    SAc, SBc, SCc, SDc = source_vectors(d, Nc, M, x, g, theta, dg, mom, aref, daref, SRC_X[di], SRC_W[di],
-                                        (srcw, lagw))
+    SAc, SBc, SCc, SDc = source_vectors(d, Nc, M, x, g, theta, dg, mom, aref, daref, SRC_X[di], SRC_W[di], srcw)
     nv = 2 * Nv
     nt = 2 * Nt
     LV, LT, L0, T0, M1, M2, MA, MD = (sysw[0, : nv * nv].reshape((nv, nv)), sysw[1, : nt * nt].reshape((nt, nt)),
