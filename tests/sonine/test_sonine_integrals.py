@@ -162,6 +162,46 @@ def test_scalar_family_against_symbolic_engine(d):
 
 # -------------------------------------------------------- closed forms vs quadrature
 @pytest.mark.parametrize("d", [2, 3])
+@pytest.mark.parametrize("N, M", [(1, 0), (4, 2), (6, 3)])
+def test_compact_table_equals_family_polynomials(d, N, M):
+    """The compact table (Bernstein degree raised, lambda-major, zero elements dropped, rows
+    cut after their last lambda power) evaluates every element as the generated polynomial
+    does (``eval_family``, sums over its own degrees), to rounding relative to the Maxwellian
+    block; the dropped elements are
+    exactly those of the stored tables that are identically zero (the m = 1 rows among them)."""
+    if N > CF.N_CF or M > CF.M_CF:
+        pytest.skip("beyond the generated closed forms")
+    C, D, L, R = CF.dense_table(d, N, M)
+    nblk = (M + 1) * N * N
+    kept = set(int(r) for r in R[:, 0])
+    for fi, f in enumerate(("VL", "VM", "TL", "TM")):
+        idx, co = CF.TABLES[(d, f)]
+        for m in range(M + 1):
+            for k in range(N):
+                for l in range(N):
+                    o, du, dl = idx[m, k, l]
+                    zero = not np.any(co[o:o + (du + 1) * (dl + 1)])
+                    assert (fi * nblk + (m * N + k) * N + l in kept) == (not zero)
+                    if m == 1:
+                        assert zero
+    rng = np.random.default_rng(11)
+    mon = np.empty((D + 1) * (L + 1))
+    for _ in range(10):
+        u = rng.uniform(0.02, 0.98)
+        lam = rng.uniform(CF.LAM_MIN, CF.LAM_MAX)
+        fam = np.full((4, M + 1, N, N), np.nan)
+        CF.eval_transport_dense(C, D, L, R, N, M, u, lam, fam, mon)
+        for fi, f in enumerate(("VL", "VM", "TL", "TM")):
+            ref = np.zeros((M + 1, N, N))
+            CF.eval_family(*CF.TABLES[(d, f)], M + 1, N, N, u, lam, ref)
+            if f == "VM":
+                ref *= np.sqrt(u * (1 - u))
+            # two roundings of one polynomial, relative to the Maxwellian block: eval_family itself is
+            # 1.5e-12 from the quadrature at N = 6 (the compact table 6e-13, commit of this test)
+            np.testing.assert_allclose(fam[fi], ref, rtol=0, atol=3e-12 * np.max(np.abs(ref[0])))
+
+
+@pytest.mark.parametrize("d", [2, 3])
 def test_closed_forms_equal_quadrature(d):
     """Two exact evaluations (exact rational closed forms / Gauss rules) agree to rounding,
     relative to the scale of the Maxwellian block, where the closed forms are used."""
