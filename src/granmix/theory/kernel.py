@@ -40,20 +40,12 @@ import numpy as np
 from .. import status as st
 from .._dual import Dual
 from .._jit import jitable, stage
-from .collision import (
-    heat_frequency_cross,
-    heat_frequency_self,
-    heat_mass_coupling,
-    mass_collision_frequency,
-    viscosity_frequency_cross,
-    viscosity_frequency_self,
-)
-from .hcs import hcs_balance, hcs_pair, temperature_ratio_condition
-from .parameters import swapped, with_x1
+from .collision import collision_frequencies
+from .hcs import hcs_balance, temperature_ratio_condition
+from .parameters import with_x1
 from .sonine.hcs import NEGATIVE_FRACTION_TOL, SONINE_COEFFICIENT_MAX, negative_fraction, solve_hcs_order
 from .sonine.transport import SCHEME_GMD06, SCHEME_ORDER, TRANSPORT_OUTPUTS, solve_transport
 from .records import (
-    CollisionFrequencies,
     Dimensional,
     GMD06Details,
     HCSState,
@@ -537,22 +529,10 @@ def _sonine_hcs(m, h1, d, K, closure):
 
 @stage
 def collision_stage(m, h, d):
-    """Stage 2 (GMD06 scheme): the reduced collision frequencies, :class:`CollisionFrequencies`."""
-    p = hcs_pair(m, h.gamma, h.c1, h.c2)
-    q = swapped(p)
-    return CollisionFrequencies(
-        mass_collision_frequency(p, d),
-        heat_frequency_self(p, d),
-        heat_frequency_cross(p, d),
-        heat_frequency_cross(q, d),
-        heat_frequency_self(q, d),
-        heat_mass_coupling(p, d),
-        heat_mass_coupling(q, d),
-        viscosity_frequency_self(p, d),
-        viscosity_frequency_cross(p, d),
-        viscosity_frequency_cross(q, d),
-        viscosity_frequency_self(q, d),
-    )
+    """Stage 2 (GMD06 scheme): the reduced collision frequencies, :class:`~granmix.theory.records.CollisionFrequencies`
+    (:func:`~granmix.theory.collision.collision_frequencies`: the pair functions of
+    :mod:`granmix.theory.collision` with shared roots)."""
+    return collision_frequencies(m, h.gamma, h.c1, h.c2, d)
 
 
 @stage
