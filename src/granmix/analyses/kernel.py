@@ -32,7 +32,8 @@ from .stability import (
     transverse_critical_wavenumber,
 )
 
-__all__ = ["Analyses", "a0_quadratic", "analyses_stage", "longitudinal_critical_wavenumber"]
+__all__ = ["Analyses", "CharacteristicPolynomial", "a0_quadratic", "analyses_stage", "characteristic_polynomial",
+           "longitudinal_critical_wavenumber"]
 
 
 class Analyses(NamedTuple):
@@ -57,13 +58,6 @@ class Analyses(NamedTuple):
 def _hurwitz(k, ent):
     a3, a2, a1, a0 = characteristic_coefficients(k, ent)
     return hurwitz_margins(a3, a2, a1, a0)
-
-
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _stable(k, ent):
-    """True iff every longitudinal mode decays at wave number k (Routh-Hurwitz)."""
-    h1, h2, h3, h4 = _hurwitz(k, ent)
-    return h1 > 0.0 and h2 > 0.0 and h3 > 0.0 and h4 > 0.0
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
@@ -105,31 +99,136 @@ def a0_quadratic(e):
     >>> bool(abs(K * K * (c0 + c1 * K + c2 * K * K) - characteristic_coefficients(k, e)[3]) < 1e-15)
     True
     """
+    P = characteristic_polynomial(e)
+    return P.c0, P.c1, P.c2
+
+
+class CharacteristicPolynomial(NamedTuple):
+    r"""The coefficients of :math:`\det(sI - \tilde M(k))` as polynomials in :math:`K = k^2`
+    (:func:`characteristic_polynomial`): :math:`a_3 = Kt_1`, :math:`a_2 = b_0 + b_1K + b_2K^2`,
+    :math:`a_1 = K(d_1 + d_2K + d_3K^2)`, :math:`a_0 = K^2(c_0 + c_1K + c_2K^2)`; dimensionless."""
+
+    t1: float
+    b0: float
+    b1: float
+    b2: float
+    d1: float
+    d2: float
+    d3: float
+    c0: float
+    c1: float
+    c2: float
+
+
+@jitable
+def characteristic_polynomial(e):
+    r"""The characteristic polynomial of the longitudinal modes with its coefficients
+    :math:`a_3, a_2, a_1, a_0` expanded in :math:`K = k^2`, :class:`CharacteristicPolynomial`.
+
+    The same polynomial as :func:`~granmix.analyses.stability.characteristic_coefficients`
+    (entries ``e`` of :func:`~granmix.analyses.stability.longitudinal_matrix_entries`), built
+    once per state so that each wave number costs a few multiply-adds.  With :math:`B(K)` the
+    block of the rows/columns :math:`\rho, \theta, \Pi` of :math:`\tilde M`, its trace
+    :math:`-\zeta^*/2 - \tau K`, :math:`\tau = a + e_2 + f_3`, the sum of its principal
+    :math:`2\times2` minors :math:`K(\epsilon_1 + \epsilon_2K)`,
+
+    .. math::
+
+        \epsilon_1 = \tfrac{\zeta^*}{2}a - q(b + c) + \zeta^*\big(e_2 - f_2 + \tfrac{e_3 - f_3}{2}\big),\qquad
+        \epsilon_2 = ae_2 - be_1 + af_3 - cf_1 + e_2f_3 - e_3f_2,
+
+    its determinant :math:`K^2(p_0 + p_1K)` (:func:`a0_quadratic`) and the row
+    :math:`w_\parallel` (:math:`A_{44} = \zeta^*/2 - hK`, couplings :math:`g_\theta k`,
+    :math:`g_\Pi k`, :math:`-g_wk`):
+
+    .. math::
+
+        a_3 &= -\mathrm{tr}B - A_{44} = (\tau + h)K,\\
+        a_2 &= E_2(B) + A_{44}\,\mathrm{tr}B + g_\Pi g_wK
+             = -\tfrac{\zeta^{*2}}{4} + \big[\epsilon_1 + \tfrac{\zeta^*}{2}(h - \tau) + g_\Pi g_w\big]K
+             + (\epsilon_2 + h\tau)K^2,\\
+        a_1 &= -\det B - A_{44}E_2(B) - g_wK\big[g_\Pi(A_{11} + A_{22}) - g_\theta A_{32}\big]\\
+            &= -\tfrac{\zeta^*}{2}\big[\epsilon_1 + g_w(g_\Pi - g_\theta)\big]K
+             - \big[p_0 + \tfrac{\zeta^*}{2}\epsilon_2 - h\epsilon_1 - g_w\big(g_\Pi(a + e_2) - g_\theta f_2\big)\big]K^2
+             + (h\epsilon_2 - p_1)K^3,
+
+    and :math:`a_0 = K^2(c_0 + c_1K + c_2K^2)` as in :func:`a0_quadratic`.
+
+    Examples
+    --------
+    Against the coefficients from the matrix entries:
+
+    >>> from granmix.analyses.stability import LongitudinalEntries, characteristic_coefficients
+    >>> e = LongitudinalEntries(0.03, 0.2, 2/3, 5/3, 0.2, 0.5, 0.01, -0.2, -0.1, 0.6, 0.3, 0.05, 0.5, 0.2, 0.4)
+    >>> P = characteristic_polynomial(e)
+    >>> K = 0.7 ** 2
+    >>> a = (K * P.t1, P.b0 + K * (P.b1 + K * P.b2), K * (P.d1 + K * (P.d2 + K * P.d3)),
+    ...      K * K * (P.c0 + K * (P.c1 + K * P.c2)))
+    >>> bool(max(abs(x - y) for x, y in zip(a, characteristic_coefficients(0.7, e))) < 1e-15)
+    True
+    """
     a = e.a
     b = e.b
     c = e.c
+    q = e.q
+    z = e.zeta
+    h = e.h
+    hz = 0.5 * z
     g1 = e.e1 - e.f1
     g2 = e.e2 - e.f2
     g3 = e.e3 - e.f3
     u1 = b * g3 - c * g2
     u2 = c * g1 - a * g3
     u3 = a * g2 - b * g1
-    z = e.zeta
-    p0 = -e.q * u1 + 0.5 * z * u2 - z * u3
+    p0 = -q * u1 + hz * u2 - z * u3
     p1 = -(u1 * e.f1 + u2 * e.f2 + u3 * e.f3)
-    s0 = (e.g_pi - e.g_theta) * (0.5 * z * a + e.q * b)
+    s0 = (e.g_pi - e.g_theta) * (hz * a + q * b)
     s1 = b * (e.g_pi * e.e1 - e.g_theta * e.f1) - a * (e.g_pi * e.e2 - e.g_theta * e.f2)
-    return 0.5 * z * p0 - e.g_w * s0, 0.5 * z * p1 - e.h * p0 - e.g_w * s1, -e.h * p1
+    tau = a + e.e2 + e.f3
+    eps1 = hz * a - q * (b + c) + z * (g2 + 0.5 * g3)
+    eps2 = a * e.e2 - b * e.e1 + a * e.f3 - c * e.f1 + e.e2 * e.f3 - e.e3 * e.f2
+    gw = e.g_w
+    return CharacteristicPolynomial(
+        tau + h,
+        -hz * hz,
+        eps1 + hz * (h - tau) + e.g_pi * gw,
+        eps2 + h * tau,
+        -hz * (eps1 + gw * (e.g_pi - e.g_theta)),
+        -(p0 + hz * eps2 - h * eps1 - gw * (e.g_pi * (a + e.e2) - e.g_theta * e.f2)),
+        h * eps2 - p1,
+        hz * p0 - gw * s0,
+        hz * p1 - h * p0 - gw * s1,
+        -h * p1,
+    )
+
+
+@jitable
+def _margins(k, P):
+    """Routh-Hurwitz quantities at wave number k from the :class:`CharacteristicPolynomial` P."""
+    K = k * k
+    return hurwitz_margins(K * P.t1, P.b0 + K * (P.b1 + K * P.b2), K * (P.d1 + K * (P.d2 + K * P.d3)),
+                           K * K * (P.c0 + K * (P.c1 + K * P.c2)))
+
+
+@jitable
+def _stable_poly(k, P):
+    """True iff every longitudinal mode decays at wave number k (Routh-Hurwitz), from the
+    :class:`CharacteristicPolynomial` P."""
+    h1, h2, h3, h4 = _margins(k, P)
+    return h1 > 0.0 and h2 > 0.0 and h3 > 0.0 and h4 > 0.0
 
 
 _CONFIRM = 1e-10  # the closed-form threshold is confirmed by the stability test at k (1 -+ _CONFIRM)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _a0_root(ent, k_lo, k_hi):
-    """The root k of a0 in [k_lo, k_hi] from :func:`a0_quadratic` (one root of Q(K) in
-    [k_lo^2, k_hi^2], cancellation-free quadratic formula); 0 if there is not exactly one."""
-    c0, c1, c2 = a0_quadratic(ent)
+def _a0_root(P, k_lo, k_hi):
+    """The root k of a0 in [k_lo, k_hi] from :func:`a0_quadratic` (its coefficients in the
+    :class:`CharacteristicPolynomial` P: one root of Q(K) in [k_lo^2, k_hi^2],
+    cancellation-free quadratic formula); 0 if there is not exactly one."""
+    c0 = P.c0
+    c1 = P.c1
+    c2 = P.c2
     K_lo = k_lo * k_lo * (1.0 - 1e-9)
     K_hi = k_hi * k_hi * (1.0 + 1e-9)
     if c2 == 0.0:
@@ -159,16 +258,18 @@ def longitudinal_critical_wavenumber(ent, k_scale):
     """Largest k with a growing longitudinal mode; (k, ok). ok = False: unstable at large k.
 
     After checking stability far above the shear threshold, scan down (x0.7 per step) to the
-    first unstable wave number.  Where :math:`a_0` is the Routh-Hurwitz quantity that is
+    first unstable wave number (the stability tests from the coefficients in :math:`K = k^2`
+    of :func:`characteristic_polynomial`, built once).  Where :math:`a_0` is the Routh-Hurwitz quantity that is
     negative there (a real mode crossing zero, the usual case), the threshold is the root of
     the quadratic :func:`a0_quadratic` in :math:`K = k^2`; otherwise, or where the stability
     test does not confirm that root, the quantity is followed to its zero by the Illinois
     method (bracketing), and the result is confirmed with the full stability test, falling
     back to bisection on it.
     """
+    P = characteristic_polynomial(ent)
     k_top = 2.0 * max(k_scale, 0.05)
     for _ in range(6):  # stable well above the scale (otherwise: breakdown at large k)
-        if _stable(k_top, ent) and _stable(4.0 * k_top, ent) and _stable(16.0 * k_top, ent):
+        if _stable_poly(k_top, P) and _stable_poly(4.0 * k_top, P) and _stable_poly(16.0 * k_top, P):
             break
         k_top *= 16.0
     else:
@@ -178,7 +279,7 @@ def longitudinal_critical_wavenumber(ent, k_scale):
     found = False
     for _ in range(200):  # scan down to the last unstable wave number
         k_lo *= 0.7
-        if not _stable(k_lo, ent):
+        if not _stable_poly(k_lo, P):
             found = True
             break
         k_hi = k_lo
@@ -193,8 +294,8 @@ def longitudinal_critical_wavenumber(ent, k_scale):
             j = i
             break
     if j == 3:  # a0 = K^2 Q(K): the root of the quadratic Q in the bracket, confirmed by the stability test
-        kc = _a0_root(ent, k_lo, k_hi)
-        if kc > 0.0 and _stable(kc * (1.0 + _CONFIRM), ent) and not _stable(kc * (1.0 - _CONFIRM), ent):
+        kc = _a0_root(P, k_lo, k_hi)
+        if kc > 0.0 and _stable_poly(kc * (1.0 + _CONFIRM), P) and not _stable_poly(kc * (1.0 - _CONFIRM), P):
             return kc, True
     a, b = k_lo, k_hi
     fa = h[j]
@@ -219,13 +320,13 @@ def longitudinal_critical_wavenumber(ent, k_scale):
             if side == -1:
                 fb *= 0.5
             side = -1
-    if _stable(b, ent) and not _stable(a, ent):
+    if _stable_poly(b, P) and not _stable_poly(a, P):
         return b, True
     for _ in range(200):  # fallback: bisection on the stability test itself
         if k_hi - k_lo <= 1e-12 * k_hi:
             break
         mid = 0.5 * (k_lo + k_hi)
-        if _stable(mid, ent):
+        if _stable_poly(mid, P):
             k_hi = mid
         else:
             k_lo = mid
