@@ -107,3 +107,31 @@ def test_max_stable_box_in_physical_units():
     sig12 = 0.5 * (1.5 * 2e-3 + 2e-3)
     l_H = 1 / (np.sqrt(np.pi) * 1e6 * sig12**2)
     assert float(L) == pytest.approx(2 * np.pi * l_H / kc, rel=1e-14)
+
+
+def test_characteristic_polynomial_in_K_equals_the_matrix_coefficients():
+    """characteristic_polynomial (the coefficients expanded in K = k^2, what the k_par_c search
+    evaluates) against characteristic_coefficients from the matrix entries evaluated in extended
+    precision, at random entries and wave numbers over six decades: no less accurate than the
+    matrix form in double precision (up to a floor at the scale of the terms; at the worst
+    points 10^3 times more accurate, the cancellations of the minors being done once, exactly,
+    in the expansion)."""
+    from granmix.analyses.kernel import characteristic_polynomial
+    from granmix.analyses.stability import LongitudinalEntries
+
+    rng = np.random.default_rng(5)
+    n = 4000
+    e = LongitudinalEntries(*(rng.normal(0, 1, n) * 10 ** rng.uniform(-2, 2, n) for _ in range(15)))
+    k = 10 ** rng.uniform(-3, 3, n)
+    P = characteristic_polynomial(e)
+    K = k * k
+    got = (K * P.t1, P.b0 + K * (P.b1 + K * P.b2), K * (P.d1 + K * (P.d2 + K * P.d3)),
+           K * K * (P.c0 + K * (P.c1 + K * P.c2)))
+    L = np.longdouble
+    exact = characteristic_coefficients(k.astype(L), LongitudinalEntries(*(np.asarray(v, dtype=L) for v in e)))
+    matrix = characteristic_coefficients(k, e)
+    size = characteristic_coefficients(k, LongitudinalEntries(*(np.abs(v) for v in e)))  # scale of the terms
+    for g, x, m, s in zip(got, exact, matrix, size):
+        x = x.astype(float)
+        assert np.all(np.abs(g - x) <= 2.0 * np.abs(m - x) + 1e-11 * np.abs(s))
+        assert np.median(np.abs(g - x)) <= np.median(np.abs(m - x))

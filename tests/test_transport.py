@@ -166,3 +166,41 @@ def test_heat_flux_solve_broadcasts():
     out = heat_flux_solve(SpeciesMatrix(nu, -0.1, -0.2, nu[::-1]), 0.1, 0.05,
                           HeatSources(1.0, 0.0, 0.0, 0.0, -1.0, -1.0))
     assert all(np.shape(o) == (5,) for o in out)
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_collision_frequencies_with_shared_roots_equal_the_pair_functions(d):
+    """collision_frequencies (what the kernel evaluates: one t = theta1/theta2, the pair (2, 1)
+    from the same roots) against the pair functions it rewrites, over the benchmark's extreme
+    domain with non-zero cumulants.  Frequencies whose brackets cancel (e.g. 2 - 3wu) are
+    compared at the scale of the point's frequencies, where rounding is what it is."""
+    from granmix.theory import collision as C
+    from granmix.theory.hcs import hcs_pair
+    from granmix.theory.parameters import mixture, swapped
+
+    rng = np.random.default_rng(12)
+    n = 2000
+    mu, om = 10 ** rng.uniform(-3, 3, n), 10 ** rng.uniform(-1, 1, n)
+    x1 = rng.uniform(1e-4, 1 - 1e-4, n)
+    a11, a22, a12 = rng.uniform(0.05, 1, (3, n))
+    gamma = 10 ** rng.uniform(-2, 2, n)
+    c1, c2 = rng.uniform(-0.3, 0.3, (2, n))
+    m = mixture(mu, om, x1, a11, a22, a12, d)
+    p = hcs_pair(m, gamma, c1, c2)
+    q = swapped(p)
+    want = np.array([C.mass_collision_frequency(p, d), C.heat_frequency_self(p, d), C.heat_frequency_cross(p, d),
+                     C.heat_frequency_cross(q, d), C.heat_frequency_self(q, d), C.heat_mass_coupling(p, d),
+                     C.heat_mass_coupling(q, d), C.viscosity_frequency_self(p, d), C.viscosity_frequency_cross(p, d),
+                     C.viscosity_frequency_cross(q, d), C.viscosity_frequency_self(q, d)])
+    got = np.array(C.collision_frequencies(m, gamma, c1, c2, d))
+    scale = np.abs(want).max(axis=0)
+    assert np.all(np.abs(got - want) <= 1e-12 * scale)
+    well = np.array([0, 1, 4, 7, 10])  # nu*, nu_ii, lambda_ii: no cancelling bracket
+    np.testing.assert_allclose(got[well], want[well], rtol=1e-13)
+    # and the record the kernel stage returns is this function's
+    from granmix.theory.kernel import collision_stage
+    from granmix.theory.records import HCSState
+
+    h = HCSState(gamma[0], 1.0, 1.0, 0.1, c1[0], c2[0], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    mi = mixture(mu[0], om[0], x1[0], a11[0], a22[0], a12[0], d)
+    assert tuple(collision_stage(mi, h, d)) == tuple(C.collision_frequencies(mi, gamma[0], c1[0], c2[0], d))

@@ -26,7 +26,6 @@ from .onsager import (
 )
 from .stability import (
     HydroCoefficients,
-    characteristic_coefficients,
     hurwitz_margins,
     longitudinal_matrix_entries,
     transverse_critical_wavenumber,
@@ -52,18 +51,6 @@ class Analyses(NamedTuple):
     R_full: float
     k_perp_c: float
     k_par_c: float
-
-
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _hurwitz(k, ent):
-    a3, a2, a1, a0 = characteristic_coefficients(k, ent)
-    return hurwitz_margins(a3, a2, a1, a0)
-
-
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _hurwitz_component(k, ent, j):
-    h = _hurwitz(k, ent)
-    return h[j]
 
 
 @jitable
@@ -149,7 +136,8 @@ def characteristic_polynomial(e):
              + (\epsilon_2 + h\tau)K^2,\\
         a_1 &= -\det B - A_{44}E_2(B) - g_wK\big[g_\Pi(A_{11} + A_{22}) - g_\theta A_{32}\big]\\
             &= -\tfrac{\zeta^*}{2}\big[\epsilon_1 + g_w(g_\Pi - g_\theta)\big]K
-             - \big[p_0 + \tfrac{\zeta^*}{2}\epsilon_2 - h\epsilon_1 - g_w\big(g_\Pi(a + e_2) - g_\theta f_2\big)\big]K^2
+             - \big[p_0 + \tfrac{\zeta^*}{2}\epsilon_2 - h\epsilon_1
+             - g_w\big(g_\Pi(a + e_2) - g_\theta f_2\big)\big]K^2
              + (h\epsilon_2 - p_1)K^3,
 
     and :math:`a_0 = K^2(c_0 + c_1K + c_2K^2)` as in :func:`a0_quadratic`.
@@ -211,11 +199,16 @@ def _margins(k, P):
 
 
 @jitable
+def _decaying(h):
+    """True iff every Routh-Hurwitz quantity ``h`` is positive: every longitudinal mode decays."""
+    return (h[0] > 0.0) & (h[1] > 0.0) & (h[2] > 0.0) & (h[3] > 0.0)
+
+
+@jitable
 def _stable_poly(k, P):
     """True iff every longitudinal mode decays at wave number k (Routh-Hurwitz), from the
     :class:`CharacteristicPolynomial` P."""
-    h1, h2, h3, h4 = _margins(k, P)
-    return h1 > 0.0 and h2 > 0.0 and h3 > 0.0 and h4 > 0.0
+    return _decaying(_margins(k, P))
 
 
 _CONFIRM = 1e-10  # the closed-form threshold is confirmed by the stability test at k (1 -+ _CONFIRM)
@@ -269,7 +262,7 @@ def longitudinal_critical_wavenumber(ent, k_scale):
     P = characteristic_polynomial(ent)
     k_top = 2.0 * max(k_scale, 0.05)
     for _ in range(6):  # stable well above the scale (otherwise: breakdown at large k)
-        if _stable_poly(k_top, P) and _stable_poly(4.0 * k_top, P) and _stable_poly(16.0 * k_top, P):
+        if _stable_poly(k_top, P) & _stable_poly(4.0 * k_top, P) & _stable_poly(16.0 * k_top, P):
             break
         k_top *= 16.0
     else:
@@ -277,17 +270,30 @@ def longitudinal_critical_wavenumber(ent, k_scale):
     k_hi = k_top
     k_lo = k_top
     found = False
-    for _ in range(200):  # scan down to the last unstable wave number
-        k_lo *= 0.7
-        if not _stable_poly(k_lo, P):
+    h = _margins(k_lo, P)
+    for _ in range(100):  # scan down (x0.7) to the last unstable wave number, two independent steps at a time
+        k1 = k_lo * 0.7
+        k2 = k1 * 0.7
+        h1 = _margins(k1, P)
+        h2 = _margins(k2, P)
+        k_lo = k1
+        if not _decaying(h1):
+            h = h1
             found = True
             break
-        k_hi = k_lo
-        if k_lo < 1e-10:
+        k_hi = k1
+        if k1 < 1e-10:
+            break
+        k_lo = k2
+        if not _decaying(h2):
+            h = h2
+            found = True
+            break
+        k_hi = k2
+        if k2 < 1e-10:
             break
     if not found:
         return 0.0, True
-    h = _hurwitz(k_lo, ent)
     j = 3
     for i in (3, 2, 1, 0):  # a0 (real mode crossing), H3 (complex pair), H2, a3
         if h[i] <= 0.0:
@@ -295,11 +301,11 @@ def longitudinal_critical_wavenumber(ent, k_scale):
             break
     if j == 3:  # a0 = K^2 Q(K): the root of the quadratic Q in the bracket, confirmed by the stability test
         kc = _a0_root(P, k_lo, k_hi)
-        if kc > 0.0 and _stable_poly(kc * (1.0 + _CONFIRM), P) and not _stable_poly(kc * (1.0 - _CONFIRM), P):
+        if (kc > 0.0) & _stable_poly(kc * (1.0 + _CONFIRM), P) & (not _stable_poly(kc * (1.0 - _CONFIRM), P)):
             return kc, True
     a, b = k_lo, k_hi
     fa = h[j]
-    fb = _hurwitz_component(b, ent, j)
+    fb = _margins(b, P)[j]
     side = 0
     for _ in range(100):
         if b - a <= 1e-12 * b or fb <= 0.0:
@@ -307,7 +313,7 @@ def longitudinal_critical_wavenumber(ent, k_scale):
         c = (a * fb - b * fa) / (fb - fa)
         if not (a < c < b):
             c = 0.5 * (a + b)
-        fc = _hurwitz_component(c, ent, j)
+        fc = _margins(c, P)[j]
         if fc > 0.0:
             b = c
             fb = fc
@@ -320,7 +326,7 @@ def longitudinal_critical_wavenumber(ent, k_scale):
             if side == -1:
                 fb *= 0.5
             side = -1
-    if _stable_poly(b, P) and not _stable_poly(a, P):
+    if _stable_poly(b, P) & (not _stable_poly(a, P)):
         return b, True
     for _ in range(200):  # fallback: bisection on the stability test itself
         if k_hi - k_lo <= 1e-12 * k_hi:

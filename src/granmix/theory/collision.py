@@ -287,7 +287,8 @@ def _coupling_kernel_L(r, w, d):
     u = r.u
     wu = w * u
     iu2 = r.isu * r.isu
-    k0 = -0.5 * w * (r.ist * r.ist * r.ist * r.isu) * (4.0 * wu * wu - d * wu * u + 2.0 * d * u - wu * (2.0 * t + 11.0) + 4.0 * t + 7.0)
+    k0 = -0.5 * w * (r.ist * r.ist * r.ist * r.isu) * (
+        4.0 * wu * wu - d * wu * u + 2.0 * d * u - wu * (2.0 * t + 11.0) + 4.0 * t + 7.0)
     kc = -(1.0 / 32.0 * r.st * w * iu2 * iu2 * r.isu) * (
         12.0 * wu * wu - 3.0 * d * wu * u - 2.0 * d * u - 3.0 * wu * (2.0 * t - 1.0) - 4.0 * t + 5.0
     )
@@ -364,7 +365,8 @@ def heat_mass_coupling(p, d):
     w = p.mu_ji * (1.0 + p.alpha_ij)
     k0, kc = _coupling_kernel_L(r, w, d)
     m0, mc = _coupling_kernel_M(r, w, d)
-    omega_ii = pd / d * p.x_i * p.s_ii / (p.theta_i * np.sqrt(p.theta_i)) * _coupling_like(p.alpha_ii, p.c_i, d) - pd / d * p.x_j / (p.theta_j * np.sqrt(p.theta_j)) * (k0 + p.c_j * kc)
+    omega_ii = (pd / d * p.x_i * p.s_ii / (p.theta_i * np.sqrt(p.theta_i)) * _coupling_like(p.alpha_ii, p.c_i, d)
+                - pd / d * p.x_j / (p.theta_j * np.sqrt(p.theta_j)) * (k0 + p.c_j * kc))
     omega_ij = -pd / d * (p.mu_ij * p.theta_j) / (p.mu_ji * p.theta_i) * p.x_i / (p.theta_j * np.sqrt(p.theta_j)) * (
         m0 + p.c_i * mc)
     return 4.0 / (d + 2.0) * p.mu_ji * p.mu_ji * p.theta_i**3 / p.x_i * (omega_ii - omega_ij)
@@ -372,7 +374,7 @@ def heat_mass_coupling(p, d):
 
 @jitable
 def _coupling_like(a, c, d):
-    # like-collision bracket of Omega_ii: (sqrt2/4)(d + 2)(1 - a^2) - (sqrt2/256)(1 + a)(13d + 14 + 3(d - 10)a)c
+    # like-collision bracket of Omega_ii: (sqrt2/4)(d+2)(1 - a^2) - (sqrt2/256)(1 + a)(13d + 14 + 3(d - 10)a)c
     sq2 = 1.4142135623730951
     return sq2 / 4.0 * (d + 2.0) * (1.0 - a * a) - sq2 / 256.0 * (1.0 + a) * (13.0 * d + 14.0 + 3.0 * (d - 10.0) * a) * c
 
@@ -423,7 +425,8 @@ def viscosity_frequency_self(p, d):
     pd = dimension_prefactor(d)
     w = p.mu_ji * (1.0 + p.alpha_ij)
     self_part = (
-        np.sqrt(2.0) * pd / (d * (d + 2.0)) * p.x_i * p.s_ii / np.sqrt(p.theta_i) * _viscosity_like(p.alpha_ii, p.c_i, d)
+        np.sqrt(2.0) * pd / (d * (d + 2.0)) * p.x_i * p.s_ii / np.sqrt(p.theta_i)
+        * _viscosity_like(p.alpha_ii, p.c_i, d)
     )
     cross_part = 2.0 * pd / (d * (d + 2.0)) * p.x_j * w / np.sqrt(p.theta_i) * _viscosity_kernel_L(
         ratio_roots(p.theta_i / p.theta_j), w, p.c_j, d)

@@ -305,18 +305,20 @@ def heat_flux_solve(nu, zeta, dzeta, y):
     off = nu12 * nu21
     delta_a = a11 * a22 - off
     delta_b = b11 * b22 - off
+    ia = 1.0 / delta_a
+    ib = 1.0 / delta_b
     r1 = y.y3 + y.y5
     r2 = y.y4 + y.y6
-    s1 = (b22 * r1 - nu12 * r2) / delta_b
-    s2 = (b11 * r2 - nu21 * r1) / delta_b
+    s1 = (b22 * r1 - nu12 * r2) * ib
+    s2 = (b11 * r2 - nu21 * r1) * ib
     r1 = y.y3 + zeta * s1
     r2 = y.y4 + zeta * s2
-    l1 = (a22 * r1 - nu12 * r2) / delta_a
-    l2 = (a11 * r2 - nu21 * r1) / delta_a
+    l1 = (a22 * r1 - nu12 * r2) * ia
+    l2 = (a11 * r2 - nu21 * r1) * ia
     r1 = y.y1 + dzeta * s1
     r2 = y.y2 + dzeta * s2
-    d1 = (a22 * r1 - nu12 * r2) / delta_a
-    d2 = (a11 * r2 - nu21 * r1) / delta_a
+    d1 = (a22 * r1 - nu12 * r2) * ia
+    d2 = (a11 * r2 - nu21 * r1) * ia
     return HeatSonine(d1, d2, l1, l2, s1 - l1, s2 - l2, delta_a, delta_b)
 
 
@@ -380,17 +382,23 @@ def heat_flux_sources(m, h, mf, tau12, tau21):
     c1 = h.c1
     c2 = h.c2
     zeta = h.zeta
+    ig1 = 1.0 / g1
+    ig2 = 1.0 / g2
+    ig1sq = ig1 * ig1
+    ig2sq = ig2 * ig2
+    ix1 = 1.0 / x1
+    ix2 = 1.0 / x2
     dx1g1sq_c1 = g1 * g1 * c1 + x1 * (2.0 * g1 * h.dgamma1 * c1 + g1 * g1 * h.dc1)  # d(x1 gamma1^2 c1)/dx1
     dx2g2sq_c2 = -g2 * g2 * c2 + x2 * (2.0 * g2 * h.dgamma2 * c2 + g2 * g2 * h.dc2)  # d(x2 gamma2^2 c2)/dx1
-    k1 = tau12 - zeta / (x1 * g1 * g1)
-    k2 = tau21 - zeta / (x2 * g2 * g2)
+    k1 = tau12 - zeta * ix1 * ig1sq
+    k2 = tau21 - zeta * ix2 * ig2sq
     return HeatSources(
-        mf.D_star * k1 - h.dgamma1 / (g1 * g1) - dx1g1sq_c1 / (2.0 * x1 * g1**3),
-        -mf.D_star * k2 - h.dgamma2 / (g2 * g2) - dx2g2sq_c2 / (2.0 * x2 * g2**3),
-        -c1 / (2.0 * g1) + mf.Dp_star * k1,
-        -c2 / (2.0 * g2) - mf.Dp_star * k2,
-        -(1.0 + 0.5 * c1) / g1 + mf.Dprime_star * k1,
-        -(1.0 + 0.5 * c2) / g2 - mf.Dprime_star * k2,
+        mf.D_star * k1 - h.dgamma1 * ig1sq - 0.5 * dx1g1sq_c1 * ix1 * ig1sq * ig1,
+        -mf.D_star * k2 - h.dgamma2 * ig2sq - 0.5 * dx2g2sq_c2 * ix2 * ig2sq * ig2,
+        -0.5 * c1 * ig1 + mf.Dp_star * k1,
+        -0.5 * c2 * ig2 - mf.Dp_star * k2,
+        -(1.0 + 0.5 * c1) * ig1 + mf.Dprime_star * k1,
+        -(1.0 + 0.5 * c2) * ig2 - mf.Dprime_star * k2,
     )
 
 
@@ -498,9 +506,9 @@ def shear_viscosity_reduced(m, h, lam):
     zeta = h.zeta
     lam11 = lam.m11
     lam22 = lam.m22
-    den = g1 * g2 * (zeta * zeta - 2.0 * zeta * (lam11 + lam22) + 4.0 * (lam11 * lam22 - lam.m12 * lam.m21))
-    eta1 = (2.0 * g2 * (2.0 * lam22 - zeta) - 4.0 * g1 * lam.m12) / den
-    eta2 = (2.0 * g1 * (2.0 * lam11 - zeta) - 4.0 * g2 * lam.m21) / den
+    iden = 1.0 / (g1 * g2 * (zeta * zeta - 2.0 * zeta * (lam11 + lam22) + 4.0 * (lam11 * lam22 - lam.m12 * lam.m21)))
+    eta1 = (2.0 * g2 * (2.0 * lam22 - zeta) - 4.0 * g1 * lam.m12) * iden
+    eta2 = (2.0 * g1 * (2.0 * lam11 - zeta) - 4.0 * g2 * lam.m21) * iden
     return m.x1 * g1 * g1 * eta1 + m.x2 * g2 * g2 * eta2
 
 
