@@ -374,9 +374,10 @@ def heat_mass_coupling(p, d):
 
 @jitable
 def _coupling_like(a, c, d):
-    # like-collision bracket of Omega_ii: (sqrt2/4)(d+2)(1 - a^2) - (sqrt2/256)(1 + a)(13d + 14 + 3(d - 10)a)c
+    # like-collision bracket of Omega_ii: (sqrt2/4)(d+2)(1-a^2) - (sqrt2/256)(1+a)(13d+14+3(d-10)a)c
     sq2 = 1.4142135623730951
-    return sq2 / 4.0 * (d + 2.0) * (1.0 - a * a) - sq2 / 256.0 * (1.0 + a) * (13.0 * d + 14.0 + 3.0 * (d - 10.0) * a) * c
+    return (sq2 / 4.0 * (d + 2.0) * (1.0 - a * a)
+            - sq2 / 256.0 * (1.0 + a) * (13.0 * d + 14.0 + 3.0 * (d - 10.0) * a) * c)
 
 
 # --- shear viscosity ---------------------------------------------------------------------
