@@ -41,7 +41,7 @@ from .. import status as st
 from .._dual import Dual
 from .._jit import jitable, stage
 from .collision import collision_frequencies
-from .hcs import hcs_balance, temperature_ratio_condition
+from .hcs import hcs_balance, maxwellian_condition_coefficients, temperature_ratio_condition
 from .parameters import with_x1
 from .sonine.hcs import NEGATIVE_FRACTION_TOL, SONINE_COEFFICIENT_MAX, negative_fraction, solve_hcs_order
 from .sonine.transport import SCHEME_GMD06, SCHEME_ORDER, TRANSPORT_OUTPUTS, solve_transport
@@ -91,21 +91,26 @@ _H = 1e-30  # complex step
 _NAN = math.nan
 
 # ---------------------------------------------------------------------------------------
-# HCS: temperature ratio (bracketing + Brent in s = ln gamma)
+# HCS: temperature ratio (safeguarded Newton and secant in gamma; bracketing + Brent in s = ln gamma)
 # ---------------------------------------------------------------------------------------
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _residual_gamma(g, m, d, cum):
+    """:func:`_residual` at gamma = g (no exponential)."""
+    if not cum:
+        return temperature_ratio_condition(m, g)
+    return hcs_balance(m, g, d, True).residual
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
 def _residual(s, m, d, cum):
-    """Sign-faithful residual of zeta1* = zeta2* at gamma = exp(s).
+    """Sign-faithful residual of zeta1* = zeta2* at gamma = exp(s) (:func:`_residual_gamma`).
 
     Maxwellian states use the reduced condition (two square roots); with cumulants the
-    full zeta1* - zeta2* with c_i solved at that gamma.
+    reduced zeta1* - zeta2* of :func:`~granmix.theory.hcs.hcs_balance`, c_i solved at that gamma.
     """
-    gamma = math.exp(s)
-    if not cum:
-        return temperature_ratio_condition(m, gamma)
-    return hcs_balance(m, gamma, d, True).residual
+    return _residual_gamma(math.exp(s), m, d, cum)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
@@ -199,10 +204,9 @@ def _solve_log_gamma(s0, step, m, d, cum):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _residual_slope(s, m, d, cum):
-    """:func:`_residual` and its derivative along s = ln gamma (one dual evaluation)."""
-    g = math.exp(s)
-    gd = Dual(g, 0.0, g)  # d gamma / ds = gamma
+def _residual_slope(g, m, d, cum):
+    """:func:`_residual` at gamma = g and its derivative along gamma (one dual evaluation)."""
+    gd = Dual(g, 0.0, 1.0)
     if not cum:
         f = temperature_ratio_condition(m, gd)
         return f.v, f.d2
@@ -211,57 +215,132 @@ def _residual_slope(s, m, d, cum):
 
 
 _NEWTON_MAXIT = 40
-_NEWTON_MAXSTEP = 2.0     # largest Newton step in ln(gamma)
-_NEWTON_STEPTOL = 1e-11   # converged when a step is below this (relative to max(1, |s|))
-_START_STEPTOL = 1e-3     # the Maxwellian root as the start of the cumulant solve only: its error, ~ (1e-3)^2, is
-                          # removed by the cumulant Newton iteration, so more digits of the start buy nothing
+_NEWTON_MAXFACTOR = math.exp(2.0)  # largest step before there is a bracket: a factor e^2 in gamma
+_GAMMA_RANGE = 1e87                # gamma outside [1/range, range] (|ln gamma| > 200): no root
+_START_STEPTOL = 0.1      # the Maxwellian root as the start of the cumulant solve only: its error, ~ 0.1^2, is
+                          # below the distance to the cumulant root (median 0.02, 10 % above 0.1 on the benchmark
+                          # domain), so more digits of the start buy nothing
+_ROOT_STEPTOL = 1e-8      # Newton: a step below this leaves an error ~ step^2 ~ 1e-16, removed by hcs_state_at_root
+_SECANT_STEPTOL = 1e-9    # secant (order 1.6): a step of 1e-9 leaves an error ~ 1e-9 x previous step, ~ 1e-15
+
+
+@stage
+def _safeguarded(g, g_new, slope, f, lo, hi):
+    """The next iterate of :func:`_newton_gamma` / :func:`_secant_gamma`: ``g_new`` unless it
+    leaves the bracket ``[lo, hi]`` or the slope is not positive (then the geometric midpoint of
+    the bracket); before there is a bracket, at most a factor ``_NEWTON_MAXFACTOR`` from ``g``,
+    towards the sign change when the slope is wrong (the residual goes from -inf to +inf)."""
+    if lo > 0.0 and hi < math.inf:
+        if not (slope > 0.0 and lo <= g_new <= hi):
+            return math.sqrt(lo * hi)
+        return g_new
+    if slope > 0.0:
+        return min(max(g_new, g / _NEWTON_MAXFACTOR), g * _NEWTON_MAXFACTOR)
+    return g / _NEWTON_MAXFACTOR if f > 0.0 else g * _NEWTON_MAXFACTOR
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _newton_log_gamma(s0, m, d, cum, steptol):
-    """Safeguarded Newton iteration for the root of zeta1* = zeta2* in s = ln(gamma), from s0.
+def _newton_gamma(g0, m, d, cum, steptol):
+    """Safeguarded Newton iteration for the root gamma of zeta1* = zeta2*, from g0.
 
-    Each iterate updates a bracket (the last s with a negative and with a positive residual);
-    a Newton step that leaves the bracket or has the wrong slope is replaced by bisection of
-    the bracket; before there is a bracket, steps are limited to ``_NEWTON_MAXSTEP`` (and a
-    wrong slope gives a step of that length towards the sign change, since the residual goes
-    from -inf to +inf).  Without convergence in ``_NEWTON_MAXIT`` steps (``ok = False``) the
-    caller falls back to bracketing and Brent's method (:func:`_solve_log_gamma`).  Converged when a step is below ``steptol``
-    (relative; ``_NEWTON_STEPTOL`` for a root that is returned): the error of the returned
-    iterate is then of the order of the square of that step, far below rounding.  Returns
-    ``(s, ok)``.
+    Each iterate updates a bracket (the last gamma with a negative and with a positive
+    residual); a step that leaves the bracket or has the wrong slope is replaced by the
+    geometric midpoint of the bracket; before there is a bracket, steps change gamma by at
+    most a factor e^2 (:func:`_safeguarded`).  Converged when a step is below ``steptol``
+    relative to gamma: the error of the returned iterate is then of the order of the square of
+    that step.  Without convergence in ``_NEWTON_MAXIT`` steps (``ok = False``) the caller falls
+    back to bracketing and Brent's method in ln gamma (:func:`_solve_log_gamma`).  Returns
+    ``(gamma, ok)``.
     """
-    s = s0
-    lo = -math.inf  # last s with a negative residual
-    hi = math.inf   # last s with a positive residual
+    g = g0
+    lo = 0.0        # last gamma with a negative residual
+    hi = math.inf   # last gamma with a positive residual
     for _ in range(_NEWTON_MAXIT):
-        f, fp = _residual_slope(s, m, d, cum)
+        f, fp = _residual_slope(g, m, d, cum)
         if not (math.isfinite(f) and math.isfinite(fp)):
             return math.nan, False
         if f == 0.0:
-            return s, True
+            return g, True
         if f < 0.0:
-            lo = s
+            lo = g
         else:
-            hi = s
-        a = min(lo, hi)
-        b = max(lo, hi)
-        bracketed = math.isfinite(a) and math.isfinite(b)
+            hi = g
         step = -f / fp
-        s_new = s + step
-        if fp > 0.0 and abs(step) <= steptol * max(1.0, abs(s)):
-            return s_new, True
-        if bracketed:
-            if not (fp > 0.0 and a <= s_new <= b):
-                s_new = 0.5 * (a + b)
-        elif fp > 0.0:  # no bracket yet: damped Newton step
-            s_new = s + max(-_NEWTON_MAXSTEP, min(_NEWTON_MAXSTEP, step))
-        else:  # downhill slope: walk towards the sign change (residual -> -inf / +inf as s -> -inf / +inf)
-            s_new = s - _NEWTON_MAXSTEP if f > 0.0 else s + _NEWTON_MAXSTEP
-        if abs(s_new) > 200.0:
+        if fp > 0.0 and abs(step) <= steptol * g:
+            return g + step, True
+        g = _safeguarded(g, g + step, fp, f, lo, hi)
+        if not (1.0 / _GAMMA_RANGE < g < _GAMMA_RANGE):
             return math.nan, False
-        s = s_new
     return math.nan, False
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _secant_gamma(g0, m, d):
+    """Root gamma of the cumulant HCS condition from g0 (near the Maxwellian root): one Newton
+    step (a dual evaluation at g0), then secant steps (real evaluations, each about a third of
+    the cost of a dual one), with the safeguards of :func:`_newton_gamma`.  Converged when a
+    step is below ``_SECANT_STEPTOL`` relative to gamma: the iterate returned is then within
+    about 1e-15 of the root, and :func:`hcs_state_at_root` takes it the rest of the way.
+    Returns ``(gamma, ok)``; ``ok = False`` sends the caller to Brent's method.
+    """
+    lo = 0.0
+    hi = math.inf
+    f, slope = _residual_slope(g0, m, d, True)
+    g = g0
+    g_old = g0
+    f_old = f
+    for it in range(_NEWTON_MAXIT):
+        if it > 0:
+            f = _residual_gamma(g, m, d, True)
+            slope = (f - f_old) / (g - g_old)
+        if not (math.isfinite(f) and math.isfinite(slope)):
+            return math.nan, False
+        if f == 0.0:
+            return g, True
+        if f < 0.0:
+            lo = g
+        else:
+            hi = g
+        step = -f / slope
+        if slope > 0.0 and abs(step) <= _SECANT_STEPTOL * g:
+            return g + step, True
+        g_new = _safeguarded(g, g + step, slope, f, lo, hi)
+        if g_new == g:
+            return g, True
+        if not (1.0 / _GAMMA_RANGE < g_new < _GAMMA_RANGE):
+            return math.nan, False
+        g_old = g
+        f_old = f
+        g = g_new
+    return math.nan, False
+
+
+_START_PASSES = 1  # fixed-point passes of _maxwellian_start (a second one costs about what it saves)
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def _maxwellian_start(m):
+    r"""Start value of the Newton iteration for gamma: the root of the Maxwellian condition
+    with its self-collision part frozen.
+
+    With :func:`~granmix.theory.hcs.maxwellian_condition_coefficients`, :math:`\gamma G(\gamma)
+    /[4(1+\alpha_{12})\sqrt{\mu_{21}\gamma+\mu_{12}}] = c_0\gamma^2 + (a_0 + S)\gamma + b_0`,
+    :math:`S` the self part over :math:`4(1+\alpha_{12})\sqrt{\mu_{21}\gamma+\mu_{12}}`; with
+    :math:`S` held at the previous estimate (0 at first) the quadratic has one positive root
+    (:math:`b_0 < 0 < c_0`); ``_START_PASSES`` updates of :math:`S`.  Exact when
+    :math:`\alpha_{11} = \alpha_{22} = 1`; elsewhere it saves about two Newton iterations
+    (Newton iterations to a step of 1e-8 from gamma = 1 and with one pass: 5.9 and 4.1 on the benchmark domain).
+    """
+    s1, s2, a0, b0, c0 = maxwellian_condition_coefficients(m)
+    a = a0
+    g = 1.0
+    for k in range(_START_PASSES + 1):
+        q = math.sqrt(a * a - 4.0 * c0 * b0)
+        g = (q - a) / (2.0 * c0) if a <= 0.0 else -2.0 * b0 / (a + q)
+        if k < _START_PASSES:
+            a = a0 + (1.4142135623730951 * (s1 * math.sqrt(m.mu21 * g) - s2)
+                      / (4.0 * (1.0 + m.alpha12) * math.sqrt(m.mu21 * g + m.mu12)))
+    return g if math.isfinite(g) and 1e-40 < g < 1e40 else 1.0
 
 
 # ---------------------------------------------------------------------------------------
@@ -279,10 +358,44 @@ def hcs_state(m, gamma, d, hcs_order, equipartition):
     One evaluation with :class:`~granmix._dual.Dual` arguments ``x1 + e1``, ``gamma + e2``
     gives every partial derivative along :math:`x_1` and :math:`\gamma`.
     """
+    b = hcs_balance(with_x1(m, Dual(m.x1, 1.0, 0.0)), Dual(gamma, 0.0, 1.0), d, hcs_order >= 1)
+    return _hcs_record(b, gamma, m.x1, m.x2, equipartition, 0.0)
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def hcs_state_at_root(m, gamma, d, hcs_order):
+    r""":func:`hcs_state` at the root of :math:`\zeta_1^* = \zeta_2^*` next to ``gamma``.
+
+    ``gamma`` comes from a converged iteration (within about 1e-15 of the root): the dual
+    evaluation at ``gamma`` gives the Newton correction
+    :math:`\delta = -(\zeta_1^*-\zeta_2^*)/\partial_\gamma(\zeta_1^*-\zeta_2^*)`, and every
+    value is moved to :math:`\gamma + \delta` to first order (error :math:`O(\delta^2)`); the
+    derivative fields are those at ``gamma`` (relative error :math:`O(\delta)`).  Where
+    :math:`|\delta| > 10^{-13}\gamma` the evaluation is repeated at :math:`\gamma + \delta`.
+    One dual evaluation instead of the last Newton iteration and :func:`hcs_state`.
+    """
+    mx = with_x1(m, Dual(m.x1, 1.0, 0.0))
     cum = hcs_order >= 1
-    x1 = m.x1
-    x2 = m.x2
-    b = hcs_balance(with_x1(m, Dual(x1, 1.0, 0.0)), Dual(gamma, 0.0, 1.0), d, cum)
+    b = hcs_balance(mx, Dual(gamma, 0.0, 1.0), d, cum)
+    shift = 0.0
+    for _ in range(4):
+        f = b.zeta1 - b.zeta2
+        shift = -f.v / f.d2
+        if not (math.isfinite(shift) and gamma + shift > 0.0):
+            shift = 0.0
+            break
+        if abs(shift) <= 1e-13 * gamma:
+            break
+        gamma += shift
+        shift = 0.0
+        b = hcs_balance(mx, Dual(gamma, 0.0, 1.0), d, cum)
+    return _hcs_record(b, gamma, m.x1, m.x2, False, shift)
+
+
+@stage
+def _hcs_record(b, gamma, x1, x2, equipartition, shift):
+    """The :class:`HCSState` from the dual :class:`~granmix.theory.hcs.HCSBalance` ``b`` at
+    ``gamma`` (directions x1, gamma), the values moved by ``shift`` in gamma to first order."""
     z1 = b.zeta1
     z2 = b.zeta2
     if equipartition:
@@ -295,13 +408,14 @@ def hcs_state(m, gamma, d, hcs_order, equipartition):
         dc2 = b.c2.d1
     else:
         dgamma = -(z1.d1 - z2.d1) / (z1.d2 - z2.d2)
-        zeta = z1.v
+        zeta = z1.v + shift * z1.d2
         dzeta = z1.d1 + dgamma * z1.d2
         dg1 = b.gamma1.d1 + dgamma * b.gamma1.d2
         dg2 = b.gamma2.d1 + dgamma * b.gamma2.d2
         dc1 = b.c1.d1 + dgamma * b.c1.d2
         dc2 = b.c2.d1 + dgamma * b.c2.d2
-    return HCSState(gamma, b.gamma1.v, b.gamma2.v, zeta, b.c1.v, b.c2.v, dgamma, dg1, dg2, dzeta,
+    return HCSState(gamma + shift, b.gamma1.v + shift * b.gamma1.d2, b.gamma2.v + shift * b.gamma2.d2, zeta,
+                    b.c1.v + shift * b.c1.d2, b.c2.v + shift * b.c2.d2, dgamma, dg1, dg2, dzeta,
                     dc1, dc2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
@@ -318,21 +432,24 @@ def gmd06_hcs_stage(m, d, hcs_order, equipartition):
     """
     cum = hcs_order >= 1
     elastic = m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0
-    if equipartition or elastic:
-        gamma = 1.0
-    else:
-        s, ok = _newton_log_gamma(0.0, m, d, False, _START_STEPTOL if cum else _NEWTON_STEPTOL)
+    gamma = 1.0
+    if not (equipartition or elastic):
+        gamma, ok = _newton_gamma(_maxwellian_start(m), m, d, False, _START_STEPTOL if cum else _ROOT_STEPTOL)
         if not ok:
             s, ok = _solve_log_gamma(0.0, 0.25, m, d, False)
+            gamma = math.exp(s)
         if ok and cum:
-            s_max = s
-            s, ok = _newton_log_gamma(s_max, m, d, True, _NEWTON_STEPTOL)
+            g_max = gamma
+            gamma, ok = _secant_gamma(g_max, m, d)
             if not ok:
-                s, ok = _solve_log_gamma(s_max, 0.02, m, d, True)
-        if not ok or not math.isfinite(s):
+                s, ok = _solve_log_gamma(math.log(g_max), 0.02, m, d, True)
+                gamma = math.exp(s)
+        if not ok or not math.isfinite(gamma):
             return _nan_hcs(), st.GAMMA_UNSOLVED
-        gamma = math.exp(s)
-    h = hcs_state(m, gamma, d, hcs_order, equipartition)
+    if equipartition or elastic:
+        h = hcs_state(m, 1.0, d, hcs_order, equipartition)
+    else:
+        h = hcs_state_at_root(m, gamma, d, hcs_order)
     if elastic:  # remove the O(1e-17) round-off of the cooling rate and its derivative
         h = HCSState(h.gamma, h.gamma1, h.gamma2, 0.0, h.c1, h.c2, h.dgamma, h.dgamma1, h.dgamma2, 0.0,
                      h.dc1, h.dc2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
@@ -425,10 +542,37 @@ def _negative_fraction_k1(d, a2):
     return -0.5 * a2 * total / norm, True
 
 
+def _clear_negative_bounds(d):
+    """``(a_below, a_above)`` for ``K = 1``, ``a_2 < 0``: the fraction of
+    :func:`_negative_fraction_k1` is below ``(1 - _CLEAR_MARGIN) NEGATIVE_FRACTION_TOL`` for
+    ``a_below < a_2 < 0`` and above ``(1 + _CLEAR_MARGIN) NEGATIVE_FRACTION_TOL`` for
+    ``a_2 < a_above`` (it grows monotonically with :math:`|a_2|`: the negative tail starts at
+    :math:`y = c + \\sqrt{c + 2/|a_2|}` and deepens; a test checks it).  Bisection on the closed
+    form, each bound kept on its safe side of the bracket; computed once at import."""
+    bounds = []
+    for target, safe_side in ((1.0 - _CLEAR_MARGIN, "zero"), (1.0 + _CLEAR_MARGIN, "far")):
+        lo, hi = -0.6, -1e-6  # fraction(lo) > target tol > fraction(hi) for d = 2, 3
+        for _ in range(80):
+            mid = 0.5 * (lo + hi)
+            if _negative_fraction_k1(d, mid)[0] > target * NEGATIVE_FRACTION_TOL:
+                lo = mid
+            else:
+                hi = mid
+        bounds.append(hi if safe_side == "zero" else lo)
+    return bounds[0], bounds[1]
+
+
 @stage
 def _negative_part_exceeds_k1(d, a2):
-    """``negative_fraction(d, [1, 0, a2], 1) > NEGATIVE_FRACTION_TOL``: from the closed form
-    (:func:`_negative_fraction_k1`) where it is unambiguous, else by the scan itself."""
+    """``negative_fraction(d, [1, 0, a2], 1) > NEGATIVE_FRACTION_TOL``: from the bounds of
+    :func:`_clear_negative_bounds` or the closed form (:func:`_negative_fraction_k1`) where they
+    are unambiguous, else by the scan itself."""
+    if a2 < 0.0 and (d == 3.0 or d == 2.0):
+        below, above = _CLEAR_NEGATIVE_3 if d == 3.0 else _CLEAR_NEGATIVE_2
+        if a2 > below:
+            return False
+        if a2 < above:
+            return True
     v, clear = _negative_fraction_k1(d, a2)
     if clear and abs(v - NEGATIVE_FRACTION_TOL) > _CLEAR_MARGIN * NEGATIVE_FRACTION_TOL:
         return v > NEGATIVE_FRACTION_TOL
@@ -436,6 +580,10 @@ def _negative_part_exceeds_k1(d, a2):
     a[0] = 1.0
     a[2] = a2
     return negative_fraction(d, a, 1) > NEGATIVE_FRACTION_TOL
+
+
+_CLEAR_NEGATIVE_3 = _clear_negative_bounds(3.0)
+_CLEAR_NEGATIVE_2 = _clear_negative_bounds(2.0)
 
 
 @stage
