@@ -17,16 +17,14 @@ import granmix
     "cache); found by tests/test_properties.py::test_relabelling_is_a_symmetry (hypothesis 6.80, CI's oldest "
     "job). Rarer since the stability tests use the characteristic polynomial in K = k^2 (branch fast): the "
     "x1 scan first pinned here (17 of 402 points) passes, 6 of 40000 benchmark points (d = 2, 3) differ "
-    "against 13 before; these three are such points (d = 2)"))
+    "against 13 before; pinned by 2x10^5 benchmark points (d = 2), about a dozen of which differ"))
 def test_relabelling_keeps_the_status_of_unstable_disk_mixtures():
-    pts = np.array([[0.09146626469386938, 0.7440742161673324, 0.9583726137476519, 0.9087464520733366,
-                     0.5195889235652178, 0.09379099907171232],
-                    [0.40081541123679765, 0.1361384514136012, 0.6640798633063113, 0.7008280759754991,
-                     0.10877926180058926, 0.06635889070371855],
-                    [363.33103555033074, 8.661249456512753, 0.3253085011039044, 0.34984013185942525,
-                     0.6102424385694458, 0.06808997053915404]])
-    mu, om, x1, a11, a22, a12 = pts.T
+    rng = np.random.default_rng(5)  # benchmark domain (bench_evaluate.py), disks
+    n = 200_000
+    mu, om = 10 ** rng.uniform(-3, 3, n), 10 ** rng.uniform(-1, 1, n)
+    x1 = rng.uniform(1e-4, 1 - 1e-4, n)
+    a11, a22, a12 = rng.uniform(0.05, 1, (3, n))
     r = granmix.evaluate(mu, om, x1, a11, a22, a12, dimension=2)
     s = granmix.evaluate(1 / mu, 1 / om, 1 - x1, a22, a11, a12, m2=mu, sigma2=om, dimension=2)
     bad = r["status"].values != s["status"].values
-    assert not bad.any(), (int(bad.sum()), x1[bad].tolist())
+    assert not bad.any(), (int(bad.sum()), np.flatnonzero(bad)[:5].tolist())
