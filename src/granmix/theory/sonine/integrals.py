@@ -187,7 +187,6 @@ def pair_transport_quadrature(d, N, M, q2, lam, VL, VM, TL, TM, work):
     (LU, LW, LA0, LA12, DV, EV, TV0, TV12, LAv, LB, ZE, ZZ,
      RU, RW, RA0, RA12, RAv, RB, sc, hh_, t1_, t2_) = work
     n = 2 * N + M + 1
-    mz = max(M, 1)
     mx = M + 1
     q = np.sqrt(q2)
     p = np.sqrt(1.0 - q2)
