@@ -14,13 +14,17 @@ import granmix
     "the status of an unstable disk mixture changes under relabelling 1 <-> 2: k_par_c is finite "
     "(~1e6) in one labelling and NaN in the other, so stability_unbounded|nonfinite differ; which points are "
     "hit depends on ulp-level differences (even on whether numba compiled the kernel or loaded it from its "
-    "cache), about 4% of this x1 scan; found by tests/test_properties.py::test_relabelling_is_a_symmetry "
-    "(hypothesis 6.80, CI's oldest job)"))
+    "cache); found by tests/test_properties.py::test_relabelling_is_a_symmetry (hypothesis 6.80, CI's oldest "
+    "job). Rarer since the stability tests use the characteristic polynomial in K = k^2 (branch fast): the "
+    "x1 scan first pinned here (17 of 402 points) passes, 6 of 40000 benchmark points (d = 2, 3) differ "
+    "against 13 before; pinned by 2x10^5 benchmark points (d = 2), about a dozen of which differ"))
 def test_relabelling_keeps_the_status_of_unstable_disk_mixtures():
-    om = 10 ** -0.5
-    a11, a22, a12 = 0.054687500000000076, 0.2500000000000003, 0.050781250000000076
-    x1 = np.concatenate([[0.3754882812500003], np.linspace(0.2, 0.6, 401)])
-    r = granmix.evaluate(1.0, om, x1, a11, a22, a12, dimension=2, cumulants=True)
-    s = granmix.evaluate(1.0, 1 / om, 1 - x1, a22, a11, a12, m2=1.0, sigma2=om, dimension=2, cumulants=True)
+    rng = np.random.default_rng(5)  # benchmark domain (bench_evaluate.py), disks
+    n = 200_000
+    mu, om = 10 ** rng.uniform(-3, 3, n), 10 ** rng.uniform(-1, 1, n)
+    x1 = rng.uniform(1e-4, 1 - 1e-4, n)
+    a11, a22, a12 = rng.uniform(0.05, 1, (3, n))
+    r = granmix.evaluate(mu, om, x1, a11, a22, a12, dimension=2)
+    s = granmix.evaluate(1 / mu, 1 / om, 1 - x1, a22, a11, a12, m2=mu, sigma2=om, dimension=2)
     bad = r["status"].values != s["status"].values
-    assert not bad.any(), (int(bad.sum()), x1[bad][:5].tolist())
+    assert not bad.any(), (int(bad.sum()), np.flatnonzero(bad)[:5].tolist())

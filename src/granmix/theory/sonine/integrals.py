@@ -227,7 +227,6 @@ def pair_transport_quadrature(d, N, M, q2, lam, VL, VM, TL, TM, work):
     AE, AF, BE, BF, LAv, LB, ZE, ZZ, RE, RF, RAv, RB, nd, lg, hh_, t1_, t2_, rec = work
     n = 2 * N + M + 1
     nn = n * n
-    mz = max(M, 1)
     mx = M + 1
     q = np.sqrt(q2)
     p = np.sqrt(1.0 - q2)
@@ -240,7 +239,8 @@ def pair_transport_quadrature(d, N, M, q2, lam, VL, VM, TL, TM, work):
     inv_d = 1.0 / d
     c1d = 2.0 - 2.0 * inv_d
     ql = q * (1.0 - lam)
-    X, Z, XP, W, X2, XP2, Z2, C1, C1L, DV, TV0 = nd[0], nd[1], nd[2], nd[3], nd[4], nd[5], nd[6], nd[7], nd[8], nd[9], nd[10]
+    X, Z, XP, W, X2, XP2, Z2, C1, C1L = nd[0], nd[1], nd[2], nd[3], nd[4], nd[5], nd[6], nd[7], nd[8]
+    DV, TV0 = nd[9], nd[10]
     Px, Ex, Fx = lg[0:npt], lg[npt:2 * npt], lg[2 * npt:3 * npt]
     Pxp, Exp, Fxp = lg[3 * npt:4 * npt], lg[4 * npt:5 * npt], lg[5 * npt:6 * npt]
     Pz, Ez, Fz = lg[6 * npt:7 * npt], lg[7 * npt:8 * npt], lg[8 * npt:9 * npt]
