@@ -146,7 +146,7 @@ def transport_work(N, M):
     return (np.empty((mz * N, nn)), np.empty((mz * N, nn)), np.empty((2 * N, nn)), np.empty((3 * N, nn)),
             np.empty((mx * N, nn)), np.empty((2 * mx * N, nn)), np.empty((N, nn)), np.empty((2 * N, nn)),
             np.empty((mz * N, 2 * N)), np.empty((mz * N, 3 * N)), np.empty((mx * N, N)), np.empty((2 * mx * N, 2 * N)),
-            np.empty((12, nn)), np.empty((9 * npt, nn)), hh, t1, t2, rec)
+            np.empty((11, nn)), np.empty((9 * npt, nn)), hh, t1, t2, rec)
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")

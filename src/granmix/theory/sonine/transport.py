@@ -364,6 +364,13 @@ def _constrain(M, S, N, w1, w2, offset):
     S[offset + N] = 0.0
 
 
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _set2(v, a, b):
+    """``v[0], v[1] = a, b`` (the species pair of a work array)."""
+    v[0] = a
+    v[1] = b
+
+
 @numba.njit(cache=True, error_model="numpy")
 def solve_transport(d, N, scheme, M, x1, mass_ratio, mu12, mu21, s11, s22, alpha11, alpha22,
                     alpha12, gamma1, gamma2, zeta, dzeta, dgamma1, dgamma2, aref, daref, cf, ws, out):
@@ -401,23 +408,15 @@ def solve_transport(d, N, scheme, M, x1, mass_ratio, mu12, mu21, s11, s22, alpha
     """
     par, _, srcw, sysw, vecw = ws[6]
     x, g, theta, s, alpha_self, mu_ji, dg, mom = par[0], par[1], par[2], par[3], par[4], par[5], par[6], par[7]
-    x[0] = x1
-    x[1] = 1.0 - x1
-    g[0] = gamma1
-    g[1] = gamma2
-    theta[0] = 1.0 / (mu21 * gamma1)
-    theta[1] = 1.0 / (mu12 * gamma2)
-    s[0] = s11
-    s[1] = s22
-    alpha_self[0] = alpha11
-    alpha_self[1] = alpha22
-    mu_ji[0] = mu21
-    mu_ji[1] = mu12
-    dg[0] = dgamma1
-    dg[1] = dgamma2
+    _set2(x, x1, 1.0 - x1)
+    _set2(g, gamma1, gamma2)
+    _set2(theta, 1.0 / (mu21 * gamma1), 1.0 / (mu12 * gamma2))
+    _set2(s, s11, s22)
+    _set2(alpha_self, alpha11, alpha22)
+    _set2(mu_ji, mu21, mu12)
+    _set2(dg, dgamma1, dgamma2)
     mbar = x1 * mass_ratio + (1.0 - x1)
-    mom[0] = mass_ratio / mbar
-    mom[1] = 1.0 / mbar
+    _set2(mom, mass_ratio / mbar, 1.0 / mbar)
     Nv = 2 if scheme == SCHEME_GMD06 else N
     Nt = 1 if scheme == SCHEME_GMD06 else N
     Nc = max(Nv, Nt)
