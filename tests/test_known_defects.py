@@ -15,7 +15,7 @@ import granmix
     "(~1e6) in one labelling and NaN in the other, so stability_unbounded|nonfinite differ; which points are "
     "hit depends on ulp-level differences (even on whether numba compiled the kernel or loaded it from its "
     "cache); found by tests/test_properties.py::test_relabelling_is_a_symmetry (hypothesis 6.80, CI's oldest "
-    "job). Rarer since the stability tests use the characteristic polynomial in K = k^2 (branch fast): the "
+    "job). Rarer since the stability tests use the characteristic polynomial in K = k^2 (merge 45e6b4a): the "
     "x1 scan first pinned here (17 of 402 points) passes, 6 of 40000 benchmark points (d = 2, 3) differ "
     "against 13 before; pinned by 2x10^5 benchmark points (d = 2), about a dozen of which differ"))
 def test_relabelling_keeps_the_status_of_unstable_disk_mixtures():

@@ -118,8 +118,8 @@ def test_against_gmd06_appendix_table():
 
 
 @pytest.mark.xfail(strict=True, reason="near alpha = 1 zeta* is a difference of nearly equal terms (1 - alpha^2 in "
-                   "the self part, hcs.py:152; the bracket of the cross part): relative error ~1e-16/(1 - alpha), "
-                   "up to 2e-9 measured at 1 - alpha = 1e-6 (4e-11 for one component)")
+                   "the self part of granmix.theory.hcs.hcs_balance; the bracket of the cross part): relative error "
+                   "~1e-16/(1 - alpha), up to 2e-9 measured at 1 - alpha = 1e-6 (4e-11 for one component)")
 def test_cooling_rate_near_elastic_to_full_relative_precision():
     nearly = np.minimum.reduce([1 - CE["alpha11"], 1 - CE["alpha22"], 1 - CE["alpha12"]])
     mask = (nearly > 0) & (nearly < 1e-3)
