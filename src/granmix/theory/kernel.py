@@ -226,7 +226,7 @@ _SECANT_STEPTOL = 1e-9    # secant (order 1.6): a step of 1e-9 leaves an error ~
 
 @stage
 def _safeguarded(g, g_new, slope, f, lo, hi):
-    """The next iterate of :func:`_newton_gamma` / :func:`_secant_gamma`: ``g_new`` unless it
+    """The next iterate of :func:`_solve_gamma`: ``g_new`` unless it
     leaves the bracket ``[lo, hi]`` or the slope is not positive (then the geometric midpoint of
     the bracket); before there is a bracket, at most a factor ``_NEWTON_MAXFACTOR`` from ``g``,
     towards the sign change when the slope is wrong (the residual goes from -inf to +inf)."""
@@ -240,59 +240,34 @@ def _safeguarded(g, g_new, slope, f, lo, hi):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _newton_gamma(g0, m, d, cum, steptol):
-    """Safeguarded Newton iteration for the root gamma of zeta1* = zeta2*, from g0.
+def _solve_gamma(g0, m, d, cum, steptol, secant):
+    """Safeguarded Newton (``secant = False``) or secant iteration for the root gamma of
+    zeta1* = zeta2*, from g0.
 
-    Each iterate updates a bracket (the last gamma with a negative and with a positive
-    residual); a step that leaves the bracket or has the wrong slope is replaced by the
-    geometric midpoint of the bracket; before there is a bracket, steps change gamma by at
+    Newton evaluates the residual and its derivative (dual numbers) at every iterate; the secant
+    variant only at g0, then real evaluations (each about a third of the cost of a dual one)
+    and the slope of the last two iterates (order 1.6) -- the cumulant solve, started next to
+    the Maxwellian root.  Each iterate updates a bracket (the last gamma with a negative and
+    with a positive residual); a step that leaves the bracket or has the wrong slope is replaced
+    by the geometric midpoint of the bracket; before there is a bracket, steps change gamma by at
     most a factor e^2 (:func:`_safeguarded`).  Converged when a step is below ``steptol``
     relative to gamma: the error of the returned iterate is then of the order of the square of
-    that step.  Without convergence in ``_NEWTON_MAXIT`` steps (``ok = False``) the caller falls
-    back to bracketing and Brent's method in ln gamma (:func:`_solve_log_gamma`).  Returns
-    ``(gamma, ok)``.
+    that step (Newton), or of that step times the previous one (secant), and
+    :func:`hcs_state_at_root` takes it the rest of the way.  Without convergence in
+    ``_NEWTON_MAXIT`` steps (``ok = False``) the caller falls back to bracketing and Brent's
+    method in ln gamma (:func:`_solve_log_gamma`).  Returns ``(gamma, ok)``.
     """
-    g = g0
     lo = 0.0        # last gamma with a negative residual
     hi = math.inf   # last gamma with a positive residual
-    for _ in range(_NEWTON_MAXIT):
-        f, fp = _residual_slope(g, m, d, cum)
-        if not (math.isfinite(f) and math.isfinite(fp)):
-            return math.nan, False
-        if f == 0.0:
-            return g, True
-        if f < 0.0:
-            lo = g
-        else:
-            hi = g
-        step = -f / fp
-        if fp > 0.0 and abs(step) <= steptol * g:
-            return g + step, True
-        g = _safeguarded(g, g + step, fp, f, lo, hi)
-        if not (1.0 / _GAMMA_RANGE < g < _GAMMA_RANGE):
-            return math.nan, False
-    return math.nan, False
-
-
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _secant_gamma(g0, m, d):
-    """Root gamma of the cumulant HCS condition from g0 (near the Maxwellian root): one Newton
-    step (a dual evaluation at g0), then secant steps (real evaluations, each about a third of
-    the cost of a dual one), with the safeguards of :func:`_newton_gamma`.  Converged when a
-    step is below ``_SECANT_STEPTOL`` relative to gamma: the iterate returned is then within
-    about 1e-15 of the root, and :func:`hcs_state_at_root` takes it the rest of the way.
-    Returns ``(gamma, ok)``; ``ok = False`` sends the caller to Brent's method.
-    """
-    lo = 0.0
-    hi = math.inf
-    f, slope = _residual_slope(g0, m, d, True)
     g = g0
     g_old = g0
-    f_old = f
+    f_old = 0.0
     for it in range(_NEWTON_MAXIT):
-        if it > 0:
-            f = _residual_gamma(g, m, d, True)
+        if secant and it > 0:
+            f = _residual_gamma(g, m, d, cum)
             slope = (f - f_old) / (g - g_old)
+        else:
+            f, slope = _residual_slope(g, m, d, cum)
         if not (math.isfinite(f) and math.isfinite(slope)):
             return math.nan, False
         if f == 0.0:
@@ -302,7 +277,7 @@ def _secant_gamma(g0, m, d):
         else:
             hi = g
         step = -f / slope
-        if slope > 0.0 and abs(step) <= _SECANT_STEPTOL * g:
+        if slope > 0.0 and abs(step) <= steptol * g:
             return g + step, True
         g_new = _safeguarded(g, g + step, slope, f, lo, hi)
         if g_new == g:
@@ -434,13 +409,13 @@ def gmd06_hcs_stage(m, d, hcs_order, equipartition):
     elastic = m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0
     gamma = 1.0
     if not (equipartition or elastic):
-        gamma, ok = _newton_gamma(_maxwellian_start(m), m, d, False, _START_STEPTOL if cum else _ROOT_STEPTOL)
+        gamma, ok = _solve_gamma(_maxwellian_start(m), m, d, False, _START_STEPTOL if cum else _ROOT_STEPTOL, False)
         if not ok:
             s, ok = _solve_log_gamma(0.0, 0.25, m, d, False)
             gamma = math.exp(s)
         if ok and cum:
             g_max = gamma
-            gamma, ok = _secant_gamma(g_max, m, d)
+            gamma, ok = _solve_gamma(g_max, m, d, True, _SECANT_STEPTOL, True)
             if not ok:
                 s, ok = _solve_log_gamma(math.log(g_max), 0.02, m, d, True)
                 gamma = math.exp(s)
