@@ -4,9 +4,9 @@ viscosity → reduced and dimensional coefficients, one state point at a time.
 Each stage is a small function of records (:mod:`granmix.theory.records`) that the batch
 kernel (:mod:`granmix.kernel`) chains; every formula lives in its physics module
 (:mod:`granmix.theory.hcs`, :mod:`~granmix.theory.collision`, :mod:`~granmix.theory.transport`).
-What is here is the control flow that cannot be branch-free (bracketing and Brent's method for
-the temperature ratio, complex-step implicit differentiation for the :math:`x_1`-derivatives)
-and the status flags.  The stages are ``jitable``: compiled when called from the kernel, plain
+What is here is the control flow that cannot be branch-free (the safeguarded Newton and secant
+iterations for the temperature ratio, with bracketing and Brent's method as the fallback;
+implicit differentiation for the :math:`x_1`-derivatives) and the status flags.  The stages are ``jitable``: compiled when called from the kernel, plain
 Python when called from Python (for inspection, benchmarks and the derivation tool).
 
 Stage contract (``d`` float dimension, ``sonine`` int code with 0 = the GMD06 scheme,
@@ -23,10 +23,11 @@ Stage contract (``d`` float dimension, ``sonine`` int code with 0 = the GMD06 sc
 
 Derivatives at constant :math:`p, T` are exact to rounding: with :math:`F(\gamma, x_1) =
 \zeta_1^* - \zeta_2^*` (cumulants solved inside), :math:`d\gamma/dx_1 = -F_{x_1}/F_\gamma`,
-the partial derivatives taken by the complex step :math:`\partial_z F = \mathrm{Im}\,F(z +
-ih)/h` with :math:`h = 10^{-30}` (no subtractive cancellation, error :math:`O(h^2)`); the
-total derivatives of :math:`\zeta^*, \gamma_1, \gamma_2, c_1, c_2` follow as
-:math:`dq/dx_1 = q_x + q_\gamma\,d\gamma/dx_1` from the same two complex evaluations.
+both partial derivatives from one evaluation in dual numbers (:class:`granmix._dual.Dual`,
+directions :math:`x_1` and :math:`\gamma`; no truncation error); the total derivatives of
+:math:`\zeta^*, \gamma_1, \gamma_2, c_1, c_2` follow as
+:math:`dq/dx_1 = q_x + q_\gamma\,d\gamma/dx_1` from the same evaluation
+(:func:`hcs_state`, :func:`hcs_state_at_root`).
 """
 
 from __future__ import annotations
@@ -87,7 +88,6 @@ __all__ = [
     "dimensional_stage",
 ]
 
-_H = 1e-30  # complex step
 _NAN = math.nan
 
 # ---------------------------------------------------------------------------------------
