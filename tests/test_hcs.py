@@ -1,5 +1,6 @@
 """Homogeneous cooling state: temperature ratio, cooling rate, cumulants, x1-derivatives."""
 
+import benchmark_domain
 import numpy as np
 import pytest
 
@@ -114,8 +115,7 @@ def test_x1_derivatives_are_exact(cumulants):
 def test_gamma_solves_the_cooling_condition():
     rng = np.random.default_rng(4)
     k = 200
-    mu, om, x1 = 10 ** rng.uniform(-3, 3, k), 10 ** rng.uniform(-1, 1, k), rng.uniform(1e-4, 1 - 1e-4, k)
-    a11, a22, a12 = rng.uniform(0.05, 1, (3, k))
+    mu, om, x1, a11, a22, a12 = benchmark_domain.draw(rng, k)
     r = ev(mu, om, x1, a11, a22, a12)
     z1, z2 = partial_cooling_rates(mixture(mu, om, x1, a11, a22, a12, 3), r["gamma"].values, 0.0, 0.0, 3)
     assert np.all(np.abs(z1 - z2) <= 1e-11 * (np.abs(z1) + np.abs(z2)) + 1e-15)
@@ -159,9 +159,7 @@ def test_balance_with_shared_roots_equals_the_pair_formulas(d):
 
     rng = np.random.default_rng(7)
     n = 300
-    mu, om = 10 ** rng.uniform(-3, 3, n), 10 ** rng.uniform(-1, 1, n)
-    x1 = rng.uniform(1e-4, 1 - 1e-4, n)
-    a11, a22, a12 = rng.uniform(0.05, 1, (3, n))
+    mu, om, x1, a11, a22, a12 = benchmark_domain.draw(rng, n)
     gamma = 10 ** rng.uniform(-2, 2, n)
     for i in range(n):
         m = mixture(mu[i], om[i], x1[i], a11[i], a22[i], a12[i], d)
@@ -186,20 +184,44 @@ def test_balance_with_shared_roots_equals_the_pair_formulas(d):
 
 
 @pytest.mark.parametrize("d", [2, 3])
-def test_newton_start_is_the_root_for_elastic_like_collisions(d):
-    """The solver's start value (quadratic root with the self part frozen) is the exact
-    Maxwellian root when like collisions are elastic (alpha11 = alpha22 = 1: no self part),
-    and a root-independent derivation of it: G(gamma) of temperature_ratio_condition vanishes."""
+def test_maxwellian_root_start_is_exact_for_elastic_like_collisions(d):
+    """The start of the Maxwellian root iteration (the quadratic with the self part S = 0) is
+    the exact root when like collisions are elastic (alpha11 = alpha22 = 1: S vanishes), so the
+    iteration stops at its first update even with steptol = 0; and independently of the
+    solver, G(gamma) of temperature_ratio_condition vanishes there."""
     from granmix.theory.hcs import temperature_ratio_condition
-    from granmix.theory.kernel import _maxwellian_start
+    from granmix.theory.kernel import _maxwellian_root
 
     rng = np.random.default_rng(11)
     for _ in range(200):
         mu, om = 10 ** rng.uniform(-3, 3), 10 ** rng.uniform(-1, 1)
         x1, a12 = rng.uniform(1e-4, 1 - 1e-4), rng.uniform(0.05, 0.999)
         m = mixture(mu, om, x1, 1.0, 1.0, a12, d)
-        g = _maxwellian_start(m)
+        g, ok = _maxwellian_root(m, 0.0)
+        assert ok
         r = ev(mu, om, x1, 1.0, 1.0, a12, dimension=d)
         assert abs(g / float(r["gamma"]) - 1) < 1e-12
         scale = abs(temperature_ratio_condition(m, 2 * g)) + abs(temperature_ratio_condition(m, g / 2))
         assert abs(temperature_ratio_condition(m, g)) < 1e-13 * scale
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_maxwellian_root_agrees_with_newton_and_brent(d):
+    """The Maxwellian root by Newton on the self part (_maxwellian_root) converges on the
+    benchmark domain and equals the root of two independent solvers of the same condition:
+    the safeguarded Newton iteration in gamma (dual-number derivative, started at gamma = 1)
+    and Brent's method in ln gamma."""
+    import math
+
+    from granmix.theory.kernel import _ROOT_STEPTOL, _maxwellian_root, _solve_gamma, _solve_log_gamma
+
+    rng = np.random.default_rng(5)
+    for _ in range(300):
+        mu, om, x1, a11, a22, a12 = benchmark_domain.draw(rng)
+        m = mixture(mu, om, x1, a11, a22, a12, d)
+        g, ok = _maxwellian_root(m, _ROOT_STEPTOL)
+        g_newton, ok_newton = _solve_gamma(1.0, m, d, False, _ROOT_STEPTOL, False)
+        s_brent, ok_brent = _solve_log_gamma(0.0, 0.25, m, d, False)
+        assert ok and ok_newton and ok_brent
+        assert abs(g / g_newton - 1) < 1e-13
+        assert abs(g / math.exp(s_brent) - 1) < 1e-13

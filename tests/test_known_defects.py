@@ -4,6 +4,7 @@ When a defect is fixed its test starts to pass, the strict xfail turns that into
 and the test should then move to the module it belongs to, without the xfail.
 """
 
+import benchmark_domain
 import numpy as np
 import pytest
 
@@ -21,9 +22,7 @@ import granmix
 def test_relabelling_keeps_the_status_of_unstable_disk_mixtures():
     rng = np.random.default_rng(5)  # benchmark domain (bench_evaluate.py), disks
     n = 200_000
-    mu, om = 10 ** rng.uniform(-3, 3, n), 10 ** rng.uniform(-1, 1, n)
-    x1 = rng.uniform(1e-4, 1 - 1e-4, n)
-    a11, a22, a12 = rng.uniform(0.05, 1, (3, n))
+    mu, om, x1, a11, a22, a12 = benchmark_domain.draw(rng, n)
     r = granmix.evaluate(mu, om, x1, a11, a22, a12, dimension=2)
     s = granmix.evaluate(1 / mu, 1 / om, 1 - x1, a22, a11, a12, m2=mu, sigma2=om, dimension=2)
     bad = r["status"].values != s["status"].values

@@ -3,6 +3,7 @@ independent mpmath transcription of the paper (tests/reference/seed_appendix.py)
 
 import math
 
+import benchmark_domain
 import numpy as np
 import pytest
 
@@ -180,9 +181,7 @@ def test_collision_frequencies_with_shared_roots_equal_the_pair_functions(d):
 
     rng = np.random.default_rng(12)
     n = 2000
-    mu, om = 10 ** rng.uniform(-3, 3, n), 10 ** rng.uniform(-1, 1, n)
-    x1 = rng.uniform(1e-4, 1 - 1e-4, n)
-    a11, a22, a12 = rng.uniform(0.05, 1, (3, n))
+    mu, om, x1, a11, a22, a12 = benchmark_domain.draw(rng, n)
     gamma = 10 ** rng.uniform(-2, 2, n)
     c1, c2 = rng.uniform(-0.3, 0.3, (2, n))
     m = mixture(mu, om, x1, a11, a22, a12, d)

@@ -123,11 +123,11 @@ class InputSpec:
     def ok(self, value):
         """Elementwise: finite and inside the valid range."""
         v = np.asarray(value, dtype=float)
+        # NaN fails every comparison; the finite lower bound excludes -inf, and +inf fails the
+        # upper comparison (strict where the bound is infinite), so no isfinite pass is needed
         with np.errstate(invalid="ignore"):
-            good = np.isfinite(v)
-            good &= (v > self.lower) if self.lower_open else (v >= self.lower)
-            if not math.isinf(self.upper):
-                good &= (v < self.upper) if self.upper_open else (v <= self.upper)
+            good = (v > self.lower) if self.lower_open else (v >= self.lower)
+            good &= (v < self.upper) if (self.upper_open or math.isinf(self.upper)) else (v <= self.upper)
         return good
 
 
@@ -443,7 +443,12 @@ def prepare(values: dict, names: dict | None = None, errors: str = "flag") -> Ba
     arrays = dict(zip(INPUT_NAMES, arrays))
     valid = np.ones(shape, dtype=bool)
     for name in INPUT_NAMES:
-        bad = invalid_mask(name, arrays[name])
+        v = floats[name]
+        if not isinstance(v, xr.DataArray) and np.shape(v) != shape:
+            # checked before broadcasting (a scalar costs one comparison, not one per point)
+            bad = np.broadcast_to(invalid_mask(name, v), shape)
+        else:
+            bad = invalid_mask(name, arrays[name])
         if errors == "raise" and bad.any():
             shown = names.get(name, name)
             raw = values[name]

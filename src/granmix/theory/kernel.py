@@ -4,9 +4,11 @@ viscosity → reduced and dimensional coefficients, one state point at a time.
 Each stage is a small function of records (:mod:`granmix.theory.records`) that the batch
 kernel (:mod:`granmix.kernel`) chains; every formula lives in its physics module
 (:mod:`granmix.theory.hcs`, :mod:`~granmix.theory.collision`, :mod:`~granmix.theory.transport`).
-What is here is the control flow that cannot be branch-free (the safeguarded Newton and secant
-iterations for the temperature ratio, with bracketing and Brent's method as the fallback;
-implicit differentiation for the :math:`x_1`-derivatives) and the status flags.  The stages are ``jitable``: compiled when called from the kernel, plain
+What is here is the control flow that cannot be branch-free (the iterations for the temperature
+ratio -- Newton on the self-collision part of the Maxwellian condition, secant steps with
+cumulants, a safeguarded Newton iteration, and bracketing with Brent's method as the fallbacks;
+implicit differentiation for the :math:`x_1`-derivatives) and the status flags.  The stages are
+``jitable``: compiled when called from the kernel, plain
 Python when called from Python (for inspection, benchmarks and the derivation tool).
 
 Stage contract (``d`` float dimension, ``sonine`` int code with 0 = the GMD06 scheme,
@@ -290,32 +292,60 @@ def _solve_gamma(g0, m, d, cum, steptol, secant):
     return math.nan, False
 
 
-_START_PASSES = 1  # fixed-point passes of _maxwellian_start (a second one costs about what it saves)
+_QUADRATIC_MAXIT = 12  # iterations of _maxwellian_root before the safeguarded Newton takes over (to a step of
+                       # 1e-8: 10 at most on 4x10^5 benchmark points, 4.1 (d = 2) and 4.3 (d = 3) on average)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _maxwellian_start(m):
-    r"""Start value of the Newton iteration for gamma: the root of the Maxwellian condition
-    with its self-collision part frozen.
+def _maxwellian_root(m, steptol):
+    r"""The root of the Maxwellian condition :math:`G(\gamma) = 0`
+    (:func:`~granmix.theory.hcs.temperature_ratio_condition`) by Newton's method on its
+    self-collision part only: ``(gamma, ok)``.
 
-    With :func:`~granmix.theory.hcs.maxwellian_condition_coefficients`, :math:`\gamma G(\gamma)
-    /[4(1+\alpha_{12})\sqrt{\mu_{21}\gamma+\mu_{12}}] = c_0\gamma^2 + (a_0 + S)\gamma + b_0`,
-    :math:`S` the self part over :math:`4(1+\alpha_{12})\sqrt{\mu_{21}\gamma+\mu_{12}}`; with
-    :math:`S` held at the previous estimate (0 at first) the quadratic has one positive root
-    (:math:`b_0 < 0 < c_0`); ``_START_PASSES`` updates of :math:`S`.  Exact when
-    :math:`\alpha_{11} = \alpha_{22} = 1`; elsewhere it saves about two Newton iterations
-    (Newton iterations to a step of 1e-8 from gamma = 1 and with one pass: 5.9 and 4.1 on the benchmark domain).
+    With :func:`~granmix.theory.hcs.maxwellian_condition_coefficients`,
+    :math:`F(\gamma) = \gamma G(\gamma)/[4(1+\alpha_{12})\sqrt{\mu_{21}\gamma+\mu_{12}}]
+    = c_0\gamma^2 + a_0\gamma + b_0 + \gamma S(\gamma)` has the roots of :math:`G`, with the self part
+
+    .. math::
+
+        S(\gamma) = k\,\frac{s_1y - s_2}{r},\qquad
+        S'(\gamma) = \frac{k\mu_{21}}{2r}\Big(\frac{s_1}{y} - \frac{s_1y - s_2}{r^2}\Big),\qquad
+        y = \sqrt{\mu_{21}\gamma},\ r = \sqrt{\mu_{21}\gamma + \mu_{12}},\ k = \frac{\sqrt2}{4(1+\alpha_{12})}.
+
+    The start is the root with :math:`S = 0` (exact when :math:`\alpha_{11} = \alpha_{22} = 1`);
+    each iteration replaces :math:`S` by its tangent at the current :math:`g`,
+    :math:`S(g) + S'(g)(\gamma - g)`, and takes the positive root of the quadratic
+    :math:`(c_0 + S')\gamma^2 + (a_0 + S - S'g)\gamma + b_0` (one exists where
+    :math:`c_0 + S' > 0`, since :math:`b_0 < 0`), in its cancellation-free form.  Convergence is
+    quadratic, like Newton on :math:`G`, but only the bounded, slowly varying :math:`S` is
+    linearised: 4.3 iterations on average to a step of 1e-8 on the benchmark domain (d = 3), each
+    with real arithmetic only (Newton on :math:`G` from a fixed-point start: 4.1 dual iterations,
+    about 40 ns more per point).  Converged when a step is below ``steptol`` relative to
+    :math:`\gamma` (the error is then of the order of the square of that step);
+    ``ok = False`` (the caller falls back to :func:`_solve_gamma`) when :math:`c_0 + S' \le 0`,
+    an iterate is not finite and positive, or after ``_QUADRATIC_MAXIT`` iterations.
     """
     s1, s2, a0, b0, c0 = maxwellian_condition_coefficients(m)
-    a = a0
-    g = 1.0
-    for k in range(_START_PASSES + 1):
-        q = math.sqrt(a * a - 4.0 * c0 * b0)
-        g = (q - a) / (2.0 * c0) if a <= 0.0 else -2.0 * b0 / (a + q)
-        if k < _START_PASSES:
-            a = a0 + (1.4142135623730951 * (s1 * math.sqrt(m.mu21 * g) - s2)
-                      / (4.0 * (1.0 + m.alpha12) * math.sqrt(m.mu21 * g + m.mu12)))
-    return g if math.isfinite(g) and 1e-40 < g < 1e40 else 1.0
+    k = 1.4142135623730951 / (4.0 * (1.0 + m.alpha12))
+    bb = a0
+    cc = c0
+    g = 0.0
+    for _ in range(_QUADRATIC_MAXIT + 1):
+        q = math.sqrt(bb * bb - 4.0 * cc * b0)
+        g_new = (q - bb) / (2.0 * cc) if bb <= 0.0 else -2.0 * b0 / (bb + q)
+        if not (cc > 0.0 and 0.0 < g_new < math.inf):
+            return math.nan, False
+        if abs(g_new - g) <= steptol * g_new:
+            return g_new, True
+        g = g_new
+        y = math.sqrt(m.mu21 * g)
+        r2 = m.mu21 * g + m.mu12
+        kr = k / math.sqrt(r2)
+        sy = s1 * y - s2
+        slope = 0.5 * kr * m.mu21 * (s1 / y - sy / r2)
+        cc = c0 + slope
+        bb = a0 + kr * sy - slope * g
+    return math.nan, False
 
 
 # ---------------------------------------------------------------------------------------
@@ -409,7 +439,10 @@ def gmd06_hcs_stage(m, d, hcs_order, equipartition):
     elastic = m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0
     gamma = 1.0
     if not (equipartition or elastic):
-        gamma, ok = _solve_gamma(_maxwellian_start(m), m, d, False, _START_STEPTOL if cum else _ROOT_STEPTOL, False)
+        steptol = _START_STEPTOL if cum else _ROOT_STEPTOL
+        gamma, ok = _maxwellian_root(m, steptol)
+        if not ok:
+            gamma, ok = _solve_gamma(1.0, m, d, False, steptol, False)
         if not ok:
             s, ok = _solve_log_gamma(0.0, 0.25, m, d, False)
             gamma = math.exp(s)
