@@ -225,3 +225,24 @@ def test_maxwellian_root_agrees_with_newton_and_brent(d):
         assert ok and ok_newton and ok_brent
         assert abs(g / g_newton - 1) < 1e-13
         assert abs(g / math.exp(s_brent) - 1) < 1e-13
+
+
+def test_maxwellian_root_fallback_far_outside_the_benchmark_domain():
+    """Where Newton on the self part cannot continue (found by a scan of 2x10^6 states with
+    mu in [1e-8, 1e8], omega in [1e-3, 1e3], x1 in (0, 1), alpha_ij in [1e-6, 1], d = 2 and 3: it
+    stops at 19 of them, all at mu < 1e-5
+    and alpha12 near 1), the safeguarded Newton iteration and Brent take over and the HCS is
+    still solved.  The root is compared with Brent's method on G(gamma) = 0: the kernel's
+    final correction uses the t-form of the condition (hcs_balance), whose root differs from
+    G's by 8e-13 at this extreme mass ratio (t = theta1/theta2 ~ 3e-8)."""
+    import math
+
+    from granmix.theory.kernel import _maxwellian_root, _solve_log_gamma
+
+    state = (4.78615213e-07, 1.28517848e-02, 4.74102861e-01, 9.40843239e-01, 5.81936651e-02, 9.99802435e-01)
+    m = mixture(*state, 3)
+    assert not _maxwellian_root(m, 1e-8)[1]          # the fallback is what is tested here
+    r = ev(*state)
+    assert int(r["status"]) & granmix.status.GAMMA_UNSOLVED == 0
+    s, ok = _solve_log_gamma(0.0, 0.25, m, 3, False)
+    assert ok and abs(float(r["gamma"]) / math.exp(s) - 1) < 1e-11
