@@ -230,8 +230,7 @@ def test_maxwellian_root_agrees_with_newton_and_brent(d):
 def test_maxwellian_root_fallback_far_outside_the_benchmark_domain():
     """Where Newton on the self part cannot continue (found by a scan of 2x10^6 states with
     mu in [1e-8, 1e8], omega in [1e-3, 1e3], x1 in (0, 1), alpha_ij in [1e-6, 1], d = 2 and 3: it
-    stops at 19 of them, all at mu < 1e-5
-    and alpha12 near 1), the safeguarded Newton iteration and Brent take over and the HCS is
+    stops at 19 of them, all at mu < 1e-5 and alpha12 near 1), the safeguarded Newton iteration and Brent take over and the HCS is
     still solved.  The root is compared with Brent's method on G(gamma) = 0: the kernel's
     final correction uses the t-form of the condition (hcs_balance), whose root differs from
     G's by 8e-13 at this extreme mass ratio (t = theta1/theta2 ~ 3e-8)."""
