@@ -230,10 +230,11 @@ def test_maxwellian_root_agrees_with_newton_and_brent(d):
 def test_maxwellian_root_fallback_far_outside_the_benchmark_domain():
     """Where Newton on the self part cannot continue (found by a scan of 2x10^6 states with
     mu in [1e-8, 1e8], omega in [1e-3, 1e3], x1 in (0, 1), alpha_ij in [1e-6, 1], d = 2 and 3: it
-    stops at 19 of them, all at mu < 1e-5 and alpha12 near 1), the safeguarded Newton iteration and Brent take over and the HCS is
-    still solved.  The root is compared with Brent's method on G(gamma) = 0: the kernel's
-    final correction uses the t-form of the condition (hcs_balance), whose root differs from
-    G's by 8e-13 at this extreme mass ratio (t = theta1/theta2 ~ 3e-8)."""
+    stops at 19 of them, all at mu < 1e-5 and alpha12 near 1), the safeguarded Newton
+    iteration and Brent take over and the HCS is still solved.  The root is compared with
+    Brent's method on G(gamma) = 0: the kernel's final correction uses the t-form of the
+    condition (hcs_balance), whose root differs from G's by 8e-13 at this extreme mass ratio
+    (t = theta1/theta2 ~ 3e-8)."""
     import math
 
     from granmix.theory.kernel import _maxwellian_root, _solve_log_gamma
@@ -245,3 +246,65 @@ def test_maxwellian_root_fallback_far_outside_the_benchmark_domain():
     assert int(r["status"]) & granmix.status.GAMMA_UNSOLVED == 0
     s, ok = _solve_log_gamma(0.0, 0.25, m, 3, False)
     assert ok and abs(float(r["gamma"]) / math.exp(s) - 1) < 1e-11
+
+
+@pytest.mark.parametrize("d", [3, 2])
+def test_other_roots_of_the_cumulant_condition_lie_outside_the_first_sonine_range(d):
+    """About 0.1 % of the benchmark domain (mostly x1 < 0.01 or > 0.99) has three roots of
+    zeta1* = zeta2* with the cumulants solved at each gamma.  The kernel's root is the one
+    next to the Maxwellian root, it has the smallest max|a2| (a2 = c/2) of them, and at every
+    other root max|a2| exceeds SONINE_COEFFICIENT_MAX = 0.5, where the first-Sonine truncation
+    itself is untrusted: the other roots are artefacts of the truncation, not other states.
+    Roots are located independently of the solver: sign changes on a grid of 400 values of
+    gamma over a factor e^(+-12) around the kernel's root, refined by bisection until the
+    residual is below 1e-6 of the bracket's (poles, where the cumulant system is singular, are
+    told apart by a residual that does not shrink)."""
+    import math
+
+    import numba
+
+    from granmix.theory.hcs import cumulants_for_gamma, hcs_balance
+    from granmix.theory.sonine.hcs import SONINE_COEFFICIENT_MAX
+
+    @numba.njit
+    def roots_of(P, g0, d, out):
+        for i in range(P.shape[1]):
+            m = mixture(P[0, i], P[1, i], P[2, i], P[3, i], P[4, i], P[5, i], d)
+            prev, g_prev, n = 0.0, 0.0, 0
+            for k in range(400):
+                g = g0[i] * math.exp(-12.0 + 24.0 * k / 399)
+                f = hcs_balance(m, g, d, True).residual
+                if not math.isfinite(f):
+                    continue
+                if k > 0 and prev != 0.0 and (f > 0.0) != (prev > 0.0):
+                    a, b, fa, fb = g_prev, g, prev, f
+                    for _ in range(80):
+                        c = math.sqrt(a * b)
+                        fc = hcs_balance(m, c, d, True).residual
+                        if (fc > 0.0) == (fa > 0.0):
+                            a, fa = c, fc
+                        else:
+                            b, fb = c, fc
+                    if min(abs(fa), abs(fb)) < 1e-6 * max(abs(prev), abs(f)) and n < 4:
+                        out[i, n] = a
+                        n += 1
+                prev, g_prev = f, g
+
+    rng = np.random.default_rng(3)
+    P = np.array(benchmark_domain.draw(rng, 30_000))
+    r = granmix.evaluate(*P, dimension=d)
+    gamma = r["gamma"].values
+    gm = granmix.evaluate(*P, dimension=d, cumulants=False)["gamma"].values
+    found = np.full((P.shape[1], 4), np.nan)
+    roots_of(P, np.where(np.isfinite(gamma), gamma, 1.0), float(d), found)
+    multi = np.flatnonzero(np.sum(np.isfinite(found), axis=1) > 1)
+    assert len(multi) >= 10                            # the sample does contain such states
+    for i in multi:
+        m = mixture(*P[:, i], d)
+        ws = found[i][np.isfinite(found[i])]
+        a2 = np.array([max(abs(c) for c in cumulants_for_gamma(m, w, d)) / 2 for w in ws])
+        k = int(np.argmin(np.abs(np.log(ws / gamma[i]))))
+        assert abs(ws[k] / gamma[i] - 1) < 1e-9        # the kernel's root is one of them
+        assert k == int(np.argmin(np.abs(np.log(ws / gm[i]))))   # the one next to the Maxwellian root
+        assert a2[k] == a2.min()
+        assert np.all(np.delete(a2, k) > SONINE_COEFFICIENT_MAX)
