@@ -28,7 +28,9 @@ def stage(fn):
     """Register a kernel stage (scalar control flow allowed); return it unchanged.
 
     Stages are inlined into their caller when compiled (numba ``inline="always"``), so that
-    chaining small stages costs nothing at run time compared to one long function; from
-    Python they are plain functions.
+    chaining small stages costs nothing at run time compared to one long function (a stage
+    compiled as a separate function returns its whole record, fields the caller never reads
+    included, and hides its arithmetic from the optimiser of the caller: the GMD06 chain is
+    about 10 % slower that way); from Python they are plain functions.
     """
     return register_jitable(inline="always")(fn)

@@ -35,7 +35,7 @@ from .analyses.kernel import Analyses, analyses_stage
 from .inputs import INPUT_NAMES, Units
 from ._jit import stage
 from .theory.kernel import (dimensional_stage, gmd06_hcs_stage, gmd06_transport, hcs_flags, hcs_stage,
-                            reduced_stage, transport_stage)
+                            reduced_stage, transport_stage, uses_gmd06_closed_forms)
 from .theory.parameters import mixture
 from .theory.records import Dimensional, HCSState, Reduced, Transport
 
@@ -199,8 +199,9 @@ def _stages_point(inp, d, sonine, hcs_order, closure, equip, cf, ws):
     m = mixture(inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], d)
     u = Units(inp[6], inp[7], inp[8], inp[9])
     h, status = hcs_stage(m, d, hcs_order, closure, equip)
-    details, _, _ = gmd06_transport(m, h, d)
-    t, s_tr = transport_stage(m, h, d, sonine, hcs_order, closure, cf, ws)
+    details, t, s_tr = gmd06_transport(m, h, d)  # the intermediates and their record from one evaluation
+    if not uses_gmd06_closed_forms(sonine, hcs_order, closure):
+        t, s_tr = transport_stage(m, h, d, sonine, hcs_order, closure, cf, ws)
     red, s_red = reduced_stage(m, h, t, d)
     dim = dimensional_stage(m, u, t, red, d)
     an, s_an = analyses_stage(m, h, t, red, d)

@@ -16,7 +16,7 @@ from typing import NamedTuple
 import numba
 
 from .. import status as st
-from .._jit import jitable
+from .._jit import jitable, stage
 from .onsager import (
     onsager_dufour_violation_reduced,
     onsager_p,
@@ -339,7 +339,7 @@ def longitudinal_critical_wavenumber(ent, k_scale):
     return k_hi, True
 
 
-@jitable
+@stage
 def analyses_stage(m, h, t, r, d):
     """Onsager measures and stability thresholds, ``(Analyses, status)``; flags
     ``stability_unbounded`` (a longitudinal mode still grows at large k)."""

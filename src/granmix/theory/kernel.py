@@ -86,6 +86,7 @@ __all__ = [
     "viscosity_stage",
     "gmd06_transport",
     "transport_stage",
+    "uses_gmd06_closed_forms",
     "reduced_stage",
     "dimensional_stage",
 ]
@@ -353,7 +354,7 @@ def _maxwellian_root(m, steptol):
 # ---------------------------------------------------------------------------------------
 
 
-@jitable
+@stage
 def hcs_state(m, gamma, d, hcs_order, equipartition):
     r"""The :class:`HCSState` at a given temperature ratio (exact derivatives by dual numbers).
 
@@ -424,7 +425,7 @@ def _hcs_record(b, gamma, x1, x2, equipartition, shift):
                     dc1, dc2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
-@jitable
+@stage
 def gmd06_hcs_stage(m, d, hcs_order, equipartition):
     r"""GMD06's homogeneous cooling state (``hcs_order`` 0 or 1, linear closure):
     ``(HCSState, status)``.
@@ -737,7 +738,7 @@ def viscosity_stage(m, h, col):
     return Viscosity(eta, den), status
 
 
-@jitable
+@stage
 def gmd06_transport(m, h, d):
     """The GMD06 scheme (stages 2-5): ``(GMD06Details, Transport, status)``."""
     col = collision_stage(m, h, d)
@@ -760,10 +761,18 @@ def transport_stage(m, h, d, sonine, hcs_order, closure, cf, ws):
     of the HCS record.  ``cf`` (closed-form table) and ``ws`` (work arrays) come from
     :meth:`granmix.models.Approximation.solver_orders` (see :mod:`granmix.kernel`).
     """
-    if sonine == 0 and hcs_order <= 1 and closure == 0:
+    if uses_gmd06_closed_forms(sonine, hcs_order, closure):
         details, t, status = gmd06_transport(m, h, d)
         return t, status
     return sonine_transport(m, h, d, sonine, hcs_order, cf, ws)
+
+
+@stage
+def uses_gmd06_closed_forms(sonine, hcs_order, closure):
+    """True where :func:`transport_stage` evaluates the GMD06 closed forms
+    (:func:`gmd06_transport`): the GMD06 scheme (``sonine = 0``) with GMD06's HCS
+    (``hcs_order <= 1``, linear closure)."""
+    return sonine == 0 and hcs_order <= 1 and closure == 0
 
 
 @stage
@@ -790,7 +799,7 @@ def sonine_transport(m, h, d, sonine, hcs_order, cf, ws):
     return Transport(out[10], out[0], out[1], out[2], out[3], out[4], out[5], out[6]), status
 
 
-@jitable
+@stage
 def reduced_stage(m, h, t, d):
     """Derived coefficients in reduced form, ``(Reduced, status)`` (no units involved).
 
@@ -823,7 +832,7 @@ def reduced_stage(m, h, t, d):
     ), status
 
 
-@jitable
+@stage
 def dimensional_stage(m, u, t, r, d):
     """Dimensional coefficients, :class:`Dimensional`: unit factor times reduced coefficient
     (:func:`granmix.theory.transport.coefficient_units`)."""
