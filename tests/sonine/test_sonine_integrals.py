@@ -11,6 +11,7 @@ Independent references:
 
 from __future__ import annotations
 
+import functools
 import math
 import subprocess
 import sys
@@ -98,6 +99,15 @@ def test_perp_tables_against_quadrature():
 
 # ------------------------------------------------------------ against the sympy engine
 def _engine_values(d, k, l, m, a1v, a2v, w1v):
+    from derive import engine as E
+
+    subs = {E.a1: a1v, E.a2: a2v, E.w1: w1v}
+    return {f: float(v.subs(subs)) for f, v in _engine_exprs(d, k, l, m).items()}
+
+
+@functools.lru_cache(maxsize=None)
+def _engine_exprs(d, k, l, m):
+    """The four families' element (m, k, l) as exact sympy expressions in a1, a2, w1."""
     import sympy as sp
     from derive import engine as E
 
@@ -106,7 +116,6 @@ def _engine_values(d, k, l, m, a1v, a2v, w1v):
     y1 = E.a1 * E.V1.sq()
     y1p = E.a1 * E.V1P.sq()
     y2 = E.a2 * E.V2.sq()
-    subs = {E.a1: a1v, E.a2: a2v, E.w1: w1v}
     P2 = sp.expand(lag(m, al - 1, y2))
     P1 = sp.expand(lag(m, al - 1, y1))
     ints = {
@@ -119,7 +128,7 @@ def _engine_values(d, k, l, m, a1v, a2v, w1v):
         "TM": (E.traceless_contract(E.V2, E.V1P, d) * lag(l, al + 1, y2) * lag(k, al + 1, y1p)
                - E.traceless_contract(E.V2, E.V1, d) * lag(l, al + 1, y2) * lag(k, al + 1, y1)) * P1,
     }
-    return {f: float(E.average(sp.expand(v), d).subs(subs)) for f, v in ints.items()}
+    return {f: E.average(sp.expand(v), d) for f, v in ints.items()}
 
 
 @pytest.mark.parametrize("d", [2, 3])
@@ -161,39 +170,55 @@ def test_scalar_family_against_symbolic_engine(d):
 
 
 # -------------------------------------------------------- closed forms vs quadrature
+def _lam_samples(rng, n, lam_min=1e-3):
+    """lambda on every interval of the transport closed forms (lam_min <= lambda <= 4):
+    log-uniform from lam_min to 0.3, uniform on [0.3, 1) and [1, 4], and both sides of each split."""
+    lo = 10 ** rng.uniform(np.log10(lam_min), np.log10(CF.LAM_SPLIT_LO), n)
+    mid = rng.uniform(CF.LAM_SPLIT_LO, CF.LAM_SPLIT_HI, n)
+    hi = rng.uniform(CF.LAM_SPLIT_HI, CF.LAM_MAX, n)
+    edges = [np.nextafter(CF.LAM_SPLIT_LO, 0), CF.LAM_SPLIT_LO, np.nextafter(CF.LAM_SPLIT_HI, 0),
+             CF.LAM_SPLIT_HI, lam_min, CF.LAM_MAX]
+    return np.concatenate([lo, mid, hi, edges])
+
+
 @pytest.mark.parametrize("d", [2, 3])
 @pytest.mark.parametrize("N, M", [(1, 0), (4, 2), (6, 3)])
 def test_compact_table_equals_family_polynomials(d, N, M):
     """The compact table (Bernstein degree raised, lambda-major, zero elements dropped, rows
-    cut after their last lambda power) evaluates every element as the generated polynomial
-    does (``eval_family``, sums over its own degrees), to rounding relative to the Maxwellian
-    block; the dropped elements are
-    exactly those of the stored tables that are identically zero (the m = 1 rows among them)."""
+    cut after their last lambda power, one block of rows per centre) evaluates every element as
+    the generated polynomial about the centre of ``centre_index(lam)`` does (``eval_family_at``,
+    sums over its own degrees), to rounding relative to the Maxwellian block; the dropped
+    elements are exactly those of the stored tables that are identically zero (the m = 1 rows
+    among them), for every centre."""
     if N > CF.N_CF or M > CF.M_CF:
         pytest.skip("beyond the generated closed forms")
     C, D, L, R = CF.dense_table(d, N, M)
+    assert C.shape[0] == len(CF.TRANSPORT_CENTRES) * R.shape[0]
     nblk = (M + 1) * N * N
     kept = set(int(r) for r in R[:, 0])
     for fi, f in enumerate(("VL", "VM", "TL", "TM")):
-        idx, co = CF.TABLES[(d, f)]
-        for m in range(M + 1):
-            for k in range(N):
-                for l in range(N):
-                    o, du, dl = idx[m, k, l]
-                    zero = not np.any(co[o:o + (du + 1) * (dl + 1)])
-                    assert (fi * nblk + (m * N + k) * N + l in kept) == (not zero)
-                    if m == 1:
-                        assert zero
+        idx = CF.TABLES[(d, f)][0]
+        for co in CF.TRANSPORT_COEFS[(d, f)]:
+            for m in range(M + 1):
+                for k in range(N):
+                    for l in range(N):
+                        o, du, dl = idx[m, k, l]
+                        zero = not np.any(co[o:o + (du + 1) * (dl + 1)])
+                        assert (fi * nblk + (m * N + k) * N + l in kept) == (not zero)
+                        if m == 1:
+                            assert zero
     rng = np.random.default_rng(11)
     mon = np.empty((D + 1) * (L + 1))
-    for _ in range(10):
+    lams = _lam_samples(rng, 3)
+    for lam in lams:
         u = rng.uniform(0.02, 0.98)
-        lam = rng.uniform(CF.LAM_MIN, CF.LAM_MAX)
+        ci = CF.centre_index(lam)
         fam = np.full((4, M + 1, N, N), np.nan)
         CF.eval_transport_dense(C, D, L, R, N, M, u, lam, fam, mon)
         for fi, f in enumerate(("VL", "VM", "TL", "TM")):
             ref = np.zeros((M + 1, N, N))
-            CF.eval_family(*CF.TABLES[(d, f)], M + 1, N, N, u, lam, ref)
+            CF.eval_family_at(CF.TABLES[(d, f)][0], CF.TRANSPORT_COEFS[(d, f)][ci], M + 1, N, N, u, lam,
+                              CF.TRANSPORT_CENTRES[ci], ref)
             if f == "VM":
                 ref *= np.sqrt(u * (1 - u))
             # two roundings of one polynomial, relative to the Maxwellian block: eval_family itself is
@@ -201,24 +226,49 @@ def test_compact_table_equals_family_polynomials(d, N, M):
             np.testing.assert_allclose(fam[fi], ref, rtol=0, atol=3e-12 * np.max(np.abs(ref[0])))
 
 
+def test_transport_centres_are_one_polynomial():
+    """The three stored expansions (about 0, 3/4, 3/2) are the same polynomial: at a lambda
+    where all three are well conditioned they agree to rounding of the block."""
+    assert CF.TRANSPORT_CENTRES == (0.0, 0.75, 1.5)
+    N, M = CF.N_CF, CF.M_CF
+    for d in (2, 3):
+        for u, lam in ((0.3, 0.4), (0.7, 0.6)):
+            vals = []
+            for ci, c in enumerate(CF.TRANSPORT_CENTRES):
+                v = np.zeros((4, M + 1, N, N))
+                for fi, f in enumerate(("VL", "VM", "TL", "TM")):
+                    CF.eval_family_at(CF.TABLES[(d, f)][0], CF.TRANSPORT_COEFS[(d, f)][ci], M + 1, N, N, u,
+                                      lam, c, v[fi])
+                vals.append(v)
+            for f in range(4):
+                scale = np.max(np.abs(vals[1][f, 0]))
+                for v in (vals[0], vals[2]):
+                    assert np.max(np.abs(v[f] - vals[1][f])) <= 2e-12 * scale
+
+
 @pytest.mark.parametrize("d", [2, 3])
 def test_closed_forms_equal_quadrature(d):
     """Two exact evaluations (exact rational closed forms / Gauss rules) agree to rounding,
-    relative to the scale of the Maxwellian block, where the closed forms are used."""
+    relative to the scale of the Maxwellian block, where the closed forms are used and the
+    quadrature is accurate (0.05 <= lambda <= 4, 0.02 <= u <= 0.98: on each of the three
+    expansions and at their joins).  About 3/2 alone this fails by up to 4e-10 at lambda = 0.05
+    (and by 2e-12 at lambda = 0.5, N = 6, M = 4: the old window).  Below lambda = 0.05 and above
+    4 the quadrature loses digits itself (1.7e-9 of the block at lambda = 6e-3, 1e-8 at 1e5):
+    there the closed forms are tested against exact references (below)."""
     rng = np.random.default_rng(7)
     N, M = CF.N_CF, CF.M_CF
     C, D, L, R = CF.dense_table(d, N, M)
     mon = np.empty((D + 1) * (L + 1))
-    for _ in range(25):
-        u = rng.uniform(0.02, 0.98)
-        lam = rng.uniform(CF.LAM_MIN, CF.LAM_MAX)
+    lams = _lam_samples(rng, 10, lam_min=0.05)
+    us = np.concatenate([rng.uniform(0.02, 0.98, lams.size - 4), [0.02, 0.98, 0.9, 0.5]])
+    for u, lam in zip(us, lams):
         quad = np.zeros((4, M + 1, N, N))
         pair_transport_families(float(d), N, M, u, lam, quad[0], quad[1], quad[2], quad[3])
         cf = np.zeros((4, M + 1, N, N))
         CF.eval_transport_dense(C, D, L, R, N, M, u, lam, cf, mon)
         for f in range(4):
             scale = np.max(np.abs(quad[f, 0]))
-            assert np.max(np.abs(cf[f] - quad[f])) <= 1e-12 * scale
+            assert np.max(np.abs(cf[f] - quad[f])) <= 1e-12 * scale, (u, lam, f)
     idx, co = CF.TABLES[(d, "SS")]
     K = CF.K_S
     for _ in range(10):
@@ -229,6 +279,148 @@ def test_closed_forms_equal_quadrature(d):
         pair_scalar_family(float(d), K, K, K, u, lam, a)
         CF.eval_scalar_family(idx, co, K, K, K, u, lam, b)
         assert np.max(np.abs(a - b)) <= 1e-11 * np.max(np.abs(a))
+
+
+#: (u, w = u lambda) as exact rationals: lambda = 15 ... 1.9e5 (every pair with lambda > 4 has
+#: u lambda = mu_ji (1 + alpha_ij) <= 2) and lambda = 1e-3; w = 1 excluded (d = 2: the Maxwellian VL
+#: block nearly vanishes there, see closed_forms)
+_EXACT_POINTS = [((1, 10), (3, 2)), ((1, 1000), (3, 2)), ((1, 1000), (3, 10)), ((1, 100000), (19, 10)),
+                 ((9, 10), (9, 10000))]
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_closed_forms_at_large_lambda_against_symbolic_engine(d):
+    """Large lambda, where the quadrature itself loses digits (5e-12 of the block at lambda = 30,
+    1e-8 at 1e5, N = 6): the closed forms against the exact symbolic weak-form integrals of the
+    sympy engine (exact rational parameters, 30 digits), relative to the Maxwellian block of
+    their family (its scale from the quadrature, good to 1e-8 there)."""
+    import sympy as sp
+    from derive import engine as E
+
+    N, M = 3, 2
+    C, D, L, R = CF.dense_table(d, N, M)
+    mon = np.empty((D + 1) * (L + 1))
+    for (un, ud), (wn, wd) in _EXACT_POINTS:
+        u, w = sp.Rational(un, ud), sp.Rational(wn, wd)
+        a1v, a2v = 1 - u, u          # u = a2/(a1 + a2)
+        uf, lam = float(u), float(w / u)
+        assert CF.use_closed_forms(uf, lam)
+        cf = np.zeros((4, M + 1, N, N))
+        CF.eval_transport_dense(C, D, L, R, N, M, uf, lam, cf, mon)
+        quad = np.zeros((4, M + 1, N, N))
+        pair_transport_families(float(d), N, M, uf, lam, quad[0], quad[1], quad[2], quad[3])
+        b = a1v * a2v / (a1v + a2v)
+        pref = sp.Integer(2) * sp.pi ** sp.Rational(d, 2) / sp.gamma(sp.Rational(d, 2)) / sp.sqrt(b)
+        factor = {"VL": pref / a1v, "VM": pref / sp.sqrt(a1v * a2v), "TL": pref / a1v**2, "TM": pref / (a1v * a2v)}
+        for (k, l, m) in [(2, 2, 0), (1, 2, 2), (2, 1, 2)]:
+            ex = _engine_exprs(d, k, l, m)
+            for fi, f in enumerate(("VL", "VM", "TL", "TM")):
+                ref = float(sp.N((ex[f] / factor[f]).subs({E.a1: a1v, E.a2: a2v, E.w1: w}), 30))
+                scale = np.max(np.abs(quad[fi, 0]))
+                assert abs(cf[fi, m, k, l] - ref) <= 1e-12 * scale, (u, w, k, l, m, f)
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_closed_forms_against_exact_polynomials(d):
+    """Every element of orders k, l < 4, m <= 2 at large and small lambda against the exact
+    rational polynomials of the generator evaluated exactly (Fractions) at the same point
+    (python-flint; the rounding of the coefficients and of the evaluation together), relative
+    to the Maxwellian block, on physical pairs (u lambda <= 2), w = u lambda away from 1 at d = 2."""
+    pytest.importorskip("flint")
+    from fractions import Fraction as Fr
+
+    from derive import sonine_closed_forms as G
+
+    N, M = 4, 2
+    exact = G.transport_families(d, N, M)
+    C, D, L, R = CF.dense_table(d, N, M)
+    mon = np.empty((D + 1) * (L + 1))
+    pts = [(w / lam, lam) for lam in (6.0, 40.0, 700.0, 2e4, 1e6) for w in (0.05, 0.8, 1.3, 1.99)]
+    pts += [(u, lam) for lam in (1e-3, 0.05, 0.29, 0.31, 0.99) for u in (1e-4, 0.4, 0.9999)]
+    for u, lam in pts:
+        cf = np.zeros((4, M + 1, N, N))
+        CF.eval_transport_dense(C, D, L, R, N, M, u, lam, cf, mon)
+        U, Lm = Fr(u), Fr(lam)
+        ref = np.zeros_like(cf)
+        for fi, f in enumerate(("VL", "VM", "TL", "TM")):
+            for m in range(M + 1):
+                for k in range(N):
+                    for l in range(N):
+                        p = dict(exact.get((f, m, k, l), {}))
+                        Dg = p.pop("D", 0)
+                        v = sum(c * U**r * (1 - U)**(Dg - r) * Lm**t for (r, t), c in p.items())
+                        ref[fi, m, k, l] = float(v) / (2 * math.sqrt(math.pi))
+            if f == "VM":
+                ref[fi] *= math.sqrt(u * (1 - u))
+        for fi in range(4):
+            scale = np.max(np.abs(ref[fi, 0]))
+            assert np.max(np.abs(cf[fi] - ref[fi])) <= 1e-12 * scale, (u, lam, fi)
+
+
+def test_window_choice():
+    """Which form each pair takes: the closed forms for every physical pair (u in (0, 1),
+    u lambda = mu_ji (1 + alpha_ij) <= 2) with lambda <= 1e6, and for any u at lambda <= 4;
+    the quadrature otherwise; the expansion about 0 below lambda = 0.3, about 3/4 below 1,
+    about 3/2 above.  Checked on the functions and on the pair routine of the solver (a table
+    whose rows of one centre are NaN shows which was evaluated)."""
+    from granmix.theory.sonine.integrals import transport_work
+    from granmix.theory.sonine.transport import _pair
+
+    rng = np.random.default_rng(5)
+    w = rng.uniform(1e-4, 2.0, 200)
+    u = 10 ** rng.uniform(-6, 0, 200) * (1 - 1e-12)
+    lam = w / u
+    ok = lam <= CF.LAM_TOP
+    assert all(CF.use_closed_forms(a, b) == o for a, b, o in zip(u, lam, ok))
+    assert CF.use_closed_forms(0.9, 3.99) and CF.use_closed_forms(0.9, 4.0)
+    assert not CF.use_closed_forms(0.9, 4.01)           # unphysical: u lambda > 2
+    assert not CF.use_closed_forms(1e-7, 2e6)           # beyond the tested range
+    for bad in (0.0, -1.0, np.nan, np.inf):
+        assert not CF.use_closed_forms(0.5, bad)
+    assert [CF.centre_index(x) for x in (1e-3, 0.2999, 0.3, 0.9999, 1.0, 1.5, 1e5)] == [0, 0, 1, 1, 2, 2, 2]
+    d, N, M = 3.0, 2, 2
+    C, D, L, R = CF.dense_table(3, N, M)
+    nt = R.shape[0]
+    mon = np.empty(4 * (2 * N + M + 4) ** 2)
+    work = transport_work(N, M)
+    for u_, lam_, form in ((0.5, 0.1, 0), (0.5, 0.5, 1), (0.5, 1.7, 2), (1e-3, 1500.0, 2), (0.9, 1e-3, 0),
+                           (0.9, 4.5, -1), (1e-8, 2e6, -1)):
+        used = []
+        for ci in range(3):
+            Cn = C.copy()
+            Cn[ci * nt:(ci + 1) * nt] = 1e250
+            fam = np.zeros((4, M + 1, N, N))
+            _pair(d, N, M, u_, lam_, (Cn, D, L, R), fam, mon, work, np.empty(0))
+            if not np.all(np.abs(fam) < 1e200):
+                used.append(ci)
+        assert used == ([] if form < 0 else [form]), (u_, lam_)
+
+
+def test_benchmark_domain_avoids_the_quadrature():
+    """On the domain of benchmarks/bench_evaluate.py (mu in [1e-3, 1e3], omega in [0.1, 10],
+    x1 in [1e-4, 1 - 1e-4], alpha_ij in [0.05, 1]) every cross pair of the Sonine solver takes
+    the closed forms (before: 35 % took the quadrature, 31 % with lambda < 0.5)."""
+    import granmix
+    from granmix.theory.parameters import mass_fractions
+
+    rng = np.random.default_rng(0)
+    n = 400
+    mu = 10 ** rng.uniform(-3, 3, n)
+    om = 10 ** rng.uniform(-1, 1, n)
+    x1 = rng.uniform(1e-4, 1 - 1e-4, n)
+    a = rng.uniform(0.05, 1, (3, n))
+    r = granmix.evaluate(mu, om, x1, a[0], a[1], a[2])     # HCS temperatures (cumulant HCS)
+    g1, g2 = r.gamma1.values, r.gamma2.values
+    mu12, mu21 = mass_fractions(mu)
+    th1, th2 = 1 / (mu21 * g1), 1 / (mu12 * g2)
+    pairs = [(th2 / (th1 + th2), mu21), (th1 / (th1 + th2), mu12)]
+    lam_all = []
+    for u, mji in pairs:
+        lam = mji * (1 + a[2]) / u
+        lam_all.append(lam)
+        assert all(CF.use_closed_forms(x, y) for x, y in zip(u, lam))
+    lam_all = np.concatenate(lam_all)
+    assert np.mean(lam_all < CF.LAM_MIN) > 0.2          # the region the old window sent to the quadrature
 
 
 # ------------------------------------------------------------- physics of the matrices

@@ -25,9 +25,15 @@ Each element is stored in Bernstein form in u (degree D) and monomials in lam,
 with beta times 1/(2 sqrt(pi)) rounded once to double precision (the monomial basis in u
 loses up to five digits at N = 5; the Bernstein basis is well conditioned on [0, 1]).
 
+The transport families are stored about each centre of TRANSPORT_CENTRES (0, 3/4 and
+LAM_C = 3/2: the same exact polynomial, re-expanded exactly before the one rounding).  Every
+element vanishes at lam = 0 (X' = X: no collision), so at small lam the value is O(lam) while
+the terms about 3/2 are O(1): about 3/2 the rounding costs up to 7e-9 of the Maxwellian block
+at lam = 0.01 (N = 6, M = 4), about 0 it stays below 1e-14 there.
+
 Run from the repository root (needs ``pip install python-flint``, a development tool):
 
-    python tools/derive/sonine_closed_forms.py                     # rewrite the data file (~1 min)
+    python tools/derive/sonine_closed_forms.py                     # rewrite the data file (~1.5 min)
     python tools/derive/sonine_closed_forms.py --check             # exit 1 if it would change
     python tools/derive/sonine_closed_forms.py --check-subset 3 2 3  # the same for low orders (s)
 """
@@ -57,6 +63,9 @@ K_S = 5
 DIMENSIONS = (2, 3)
 #: centre of the lam expansion (lam = 1 + alpha for like particles at equal temperature)
 LAM_C = Fr(3, 2)
+#: centres of the lam expansions of the transport families (VL, VM, TL, TM), increasing; the
+#: data keys of centre i are d{d}_{family}_coef_c{i} (LAM_C: also d{d}_{family}_coef)
+TRANSPORT_CENTRES = (Fr(0), Fr(3, 4), LAM_C)
 TARGET = Path(__file__).resolve().parents[2] / "src" / "granmix" / "theory" / "sonine" / "_closed_forms.npz"
 
 
@@ -112,7 +121,8 @@ def _to_ul(dct: dict, odd: bool = False) -> dict:
 
     Every lower-degree term is homogenized with (u + v)^k = 1 (positive binomial
     weights, no cancellation), so the result is sum_t lam^t sum_r beta[t, r] u^r v^(D-r)
-    with one degree D for the element: {(r, t): Fraction}, D = max(r + s).  The Bernstein
+    with one degree D for the element: {(r, t): Fraction} (monomials lam^t: centre 0,
+    :func:`recentre` for another), D = max(r + s).  The Bernstein
     basis is well conditioned on 0 <= u <= 1 (the monomial basis in u is not).
     ``odd=True`` (the VM family, whose integrand is odd in the partner's parallel
     velocity): every term carries one factor p q, which is divided out.
@@ -135,14 +145,25 @@ def _to_ul(dct: dict, odd: bool = False) -> dict:
         for i in range(k + 1):
             key = (r + i, t)
             res[key] = res.get(key, 0) + c * comb(k, i)
-    # lam^t = sum_j binom(t, j) LAM_C^(t-j) (lam - LAM_C)^j : centred at a typical value
+    res = {k_: v for k_, v in res.items() if v}
+    res["D"] = D
+    return res
+
+
+def recentre(poly: dict, centre: Fr) -> dict:
+    """{(r, t): coefficient of u^r (1-u)^(D-r) lam^t} -> the same about ``centre``:
+    lam^t = sum_j binom(t, j) centre^(t-j) (lam - centre)^j (exact)."""
     shifted: dict = {}
-    for (r, t), c in res.items():
+    for key, c in poly.items():
+        if key == "D":
+            continue
+        r, t = key
         for j in range(t + 1):
-            key = (r, j)
-            shifted[key] = shifted.get(key, 0) + c * comb(t, j) * LAM_C ** (t - j)
+            k_ = (r, j)
+            shifted[k_] = shifted.get(k_, 0) + c * comb(t, j) * centre ** (t - j)
     shifted = {k_: v for k_, v in shifted.items() if v}
-    shifted["D"] = D
+    if "D" in poly:
+        shifted["D"] = poly["D"]
     return shifted
 
 
@@ -281,10 +302,28 @@ def scalar_family(d: int, K: int) -> dict:
 FAMILIES = ("VL", "VM", "TL", "TM")
 
 
-def pack(d: int, fams: dict, scal: dict) -> dict:
-    """Flatten into arrays: per family an index (m|k, k|m, l|n) -> (offset, du, dl)."""
-    arrays = {}
+def _pack_one(src: dict, shape: tuple, keys: list, centre: Fr):
+    """Index (offset, du, dl) and coefficients of the elements ``keys`` about ``centre``."""
     scale = 1.0 / (2.0 * math.sqrt(math.pi))
+    index = np.zeros(shape + (3,), dtype=np.int64)
+    coef = []
+    for key in keys:
+        poly = recentre(dict(src.get(key, {})), centre)
+        du = poly.pop("D", 0)
+        dl = max((e[1] for e in poly), default=0)
+        block = np.zeros((du + 1, dl + 1))
+        for (a, b), v in poly.items():
+            block[a, b] = float(v) * scale if v else 0.0
+        index[key[1:]] = (len(coef), du, dl)
+        coef.extend(block.ravel().tolist())
+    return index, np.array(coef, dtype=float)
+
+
+def pack(d: int, fams: dict, scal: dict) -> dict:
+    """Flatten into arrays: per family an index (m|k, k|m, l|n) -> (offset, du, dl) and the
+    coefficients about LAM_C (``coef``) and, for the transport families, about each centre i
+    of TRANSPORT_CENTRES (``coef_c{i}``; the degrees, so the index, do not depend on the centre)."""
+    arrays = {}
     for name, shape, keys in (
         [(f, (M_CF + 1, N_CF, N_CF), [(f, m, k, l) for m in range(M_CF + 1) for k in range(N_CF)
                                        for l in range(N_CF)]) for f in FAMILIES]
@@ -292,19 +331,17 @@ def pack(d: int, fams: dict, scal: dict) -> dict:
                                                  for m in range(K_S + 1) for n in range(K_S + 1)])]
     ):
         src = scal if name == "SS" else fams
-        index = np.zeros(shape + (3,), dtype=np.int64)
-        coef = []
-        for key in keys:
-            poly = dict(src.get(key, {}))
-            du = poly.pop("D", 0)
-            dl = max((e[1] for e in poly), default=0)
-            block = np.zeros((du + 1, dl + 1))
-            for (a, b), v in poly.items():
-                block[a, b] = float(v) * scale if v else 0.0
-            index[key[1:]] = (len(coef), du, dl)
-            coef.extend(block.ravel().tolist())
+        index, coef = _pack_one(src, shape, keys, LAM_C)
         arrays[f"d{d}_{name}_index"] = index
-        arrays[f"d{d}_{name}_coef"] = np.array(coef, dtype=float)
+        arrays[f"d{d}_{name}_coef"] = coef
+        if name == "SS":
+            continue
+        for i, c in enumerate(TRANSPORT_CENTRES):
+            if c == LAM_C:
+                continue
+            idx_c, coef_c = _pack_one(src, shape, keys, c)
+            assert np.array_equal(idx_c, index)
+            arrays[f"d{d}_{name}_coef_c{i}"] = coef_c
     return arrays
 
 
@@ -312,7 +349,8 @@ def generate(verbose: bool = False) -> dict:
     if flint is None:
         raise SystemExit("python-flint is needed: pip install python-flint")
     arrays = {"N_CF": np.array(N_CF), "M_CF": np.array(M_CF), "K_S": np.array(K_S),
-              "LAM_C": np.array(float(LAM_C))}
+              "LAM_C": np.array(float(LAM_C)),
+              "TRANSPORT_CENTRES": np.array([float(c) for c in TRANSPORT_CENTRES])}
     for d in DIMENSIONS:
         t = time.time()
         fams = transport_families(d, N_CF, M_CF)
@@ -345,15 +383,25 @@ def check_subset(N: int, M: int, K: int) -> list[str]:
     with np.load(TARGET) as cur:
         for d in DIMENSIONS:
             for f in FAMILIES + ("SS",):
-                ni, nc = new[f"d{d}_{f}_index"], new[f"d{d}_{f}_coef"]
-                ci, cc = cur[f"d{d}_{f}_index"], cur[f"d{d}_{f}_coef"]
-                for key in np.ndindex(ni.shape[:3]):
-                    o1, du1, dl1 = ni[key]
-                    o2, du2, dl2 = ci[key]
-                    a = nc[o1:o1 + (du1 + 1) * (dl1 + 1)]
-                    b = cc[o2:o2 + (du2 + 1) * (dl2 + 1)]
-                    if (du1, dl1) != (du2, dl2) or not np.array_equal(a, b):
-                        bad.append(f"d={d} {f}{key}")
+                ni, ci = new[f"d{d}_{f}_index"], cur[f"d{d}_{f}_index"]
+                coefs = ["coef"] + [f"coef_c{i}" for i, c in enumerate(TRANSPORT_CENTRES)
+                                    if c != LAM_C and f != "SS"]
+                for cname in coefs:
+                    key_ = f"d{d}_{f}_{cname}"
+                    if key_ not in cur.files:
+                        bad.append(f"d={d} {f}: {cname} missing")
+                        continue
+                    nc, cc = new[key_], cur[key_]
+                    for key in np.ndindex(ni.shape[:3]):
+                        o1, du1, dl1 = ni[key]
+                        o2, du2, dl2 = ci[key]
+                        a = nc[o1:o1 + (du1 + 1) * (dl1 + 1)]
+                        b = cc[o2:o2 + (du2 + 1) * (dl2 + 1)]
+                        if (du1, dl1) != (du2, dl2) or not np.array_equal(a, b):
+                            bad.append(f"d={d} {f}{key} {cname}")
+        if not np.array_equal(cur["TRANSPORT_CENTRES"] if "TRANSPORT_CENTRES" in cur.files else [],
+                              new["TRANSPORT_CENTRES"]):
+            bad.append("TRANSPORT_CENTRES")
     return bad
 
 

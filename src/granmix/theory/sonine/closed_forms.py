@@ -11,11 +11,32 @@ polynomial in :math:`u = q^2` and :math:`\lambda`:
     \qquad(\text{``VM``: } F = pq\sum \beta_{ab}\dots,\ pq = \sqrt{u(1-u)}),
 
 the Bernstein form in :math:`u` (well conditioned on :math:`[0, 1]`) and powers of
-:math:`\lambda - \lambda_c`, :math:`\lambda_c = 3/2`.
+:math:`\lambda - \lambda_c`, :math:`\lambda_c = 3/2`.  The transport families (VL, VM, TL,
+TM) are stored about three centres, :math:`\lambda_c = 0, 3/4, 3/2` (the same exact
+polynomial re-expanded in exact arithmetic, then rounded once), used for
+:math:`\lambda < 0.3`, :math:`0.3 \le \lambda < 1` and :math:`\lambda \ge 1`.
+
+Why three: every element vanishes at :math:`\lambda = 0` (:math:`\mathbf X' = \mathbf X`, no
+collision), so at small :math:`\lambda` the block is :math:`O(\lambda)` while the terms of the
+expansion about 3/2 are :math:`O(1)`; that cancellation, not the rounding of the coefficients,
+costs up to 7e-9 of the Maxwellian block at :math:`\lambda = 0.01` and 1.5e-12 at
+:math:`\lambda = 0.5` (``N = 6, M = 4``, against the exact rational polynomial).  About 0 and
+3/4 the three pieces stay below 3e-14 of the block on their intervals.  Pairs of unlike
+species reach :math:`\lambda` from 1e-3 to 2e5 on the benchmark domain
+(``benchmarks/bench_evaluate.py``); 31 % of them have :math:`\lambda < 0.5`.
+
+Large :math:`\lambda` (:math:`\lambda = w/u`, :math:`w = \mu_{ji}(1+\alpha_{ij}) \le 2`, so
+:math:`u \le 2/\lambda`) is no problem for the expansion about 3/2: up to
+:math:`\lambda = 10^6` it is within 1e-12 of the exact polynomial, except for ``d = 2`` near
+:math:`w = 1`, where the Maxwellian ``VL`` block nearly vanishes (its leading order in
+:math:`1/u`) and the error relative to it grows like :math:`10^{-13}\lambda`; the quadrature
+loses more there (and everywhere at large :math:`\lambda`: 5e-12 of the block at
+:math:`\lambda = 30`, 1e-8 at :math:`10^5`, ``N = 6, M = 4``), so the closed forms are used
+for every physical pair with :math:`\lambda \le 10^6` (:func:`use_closed_forms`).
 
 Within their range these are used instead of the quadrature (they are several times
 faster for the low orders that dominate practical use); both are exact and agree to
-rounding (``tests/theory/test_sonine_integrals.py``).
+rounding where the quadrature is accurate (``tests/sonine/test_sonine_integrals.py``).
 """
 
 from __future__ import annotations
@@ -26,7 +47,9 @@ from importlib import resources
 import numba
 import numpy as np
 
-__all__ = ["N_CF", "M_CF", "K_S", "LAM_C", "LAM_MIN", "LAM_MAX", "TABLES", "eval_family", "dense_table",
+__all__ = ["N_CF", "M_CF", "K_S", "LAM_C", "LAM_MIN", "LAM_MAX", "TRANSPORT_CENTRES", "LAM_SPLIT_LO",
+           "LAM_SPLIT_HI", "LAM_TOP", "W_MAX", "TABLES", "TRANSPORT_COEFS", "use_closed_forms", "centre_index",
+           "eval_family", "eval_family_at", "dense_table",
            "empty_table", "eval_transport_dense", "like_pair_table", "eval_like_dense", "eval_scalar_family"]
 
 
@@ -42,14 +65,50 @@ M_CF = int(_DATA["M_CF"])
 K_S = int(_DATA["K_S"])
 #: centre of the lambda expansion
 LAM_C = float(_DATA["LAM_C"])
-#: range of lambda in which the closed forms are used (outside it they lose digits to
-#: cancellation, up to 1e-11 of the Maxwellian block at N = 5; inside it they agree with
-#: the quadrature to < 1e-12 of it, tests/sonine/test_sonine_integrals.py)
+#: range of lambda in which the closed forms of the scalar (HCS) family ``SS``, stored about
+#: LAM_C only, are used (outside it they lose digits to cancellation; inside it they agree
+#: with the quadrature to < 1e-11 of it, tests/sonine/test_sonine_integrals.py)
 LAM_MIN = 0.5
 LAM_MAX = 4.0
-#: {(d, family): (index, coef)} with index[..., 0:3] = (offset, d_u, d_lambda)
+#: centres of the expansions of the transport families (0, 3/4, 3/2)
+TRANSPORT_CENTRES = tuple(float(c) for c in _DATA["TRANSPORT_CENTRES"])
+_C0, _C1, _C2 = TRANSPORT_CENTRES
+assert _C2 == LAM_C
+#: centre i of the transport families is used for LAM_SPLIT[i-1] <= lam < LAM_SPLIT[i]
+LAM_SPLIT_LO = 0.3
+LAM_SPLIT_HI = 1.0
+#: the transport closed forms are used for 0 < lam <= LAM_MAX (any u), and for
+#: LAM_MAX < lam <= LAM_TOP if u lam <= W_MAX (every physical pair: u lam = mu_ji (1 + alpha_ij))
+LAM_TOP = 1.0e6
+W_MAX = 2.0 * (1.0 + 1e-12)
+#: {(d, family): (index, coef)} with index[..., 0:3] = (offset, d_u, d_lambda), about LAM_C
 TABLES = {(d, f): (np.ascontiguousarray(_DATA[f"d{d}_{f}_index"]), np.ascontiguousarray(_DATA[f"d{d}_{f}_coef"]))
           for d in (2, 3) for f in ("VL", "VM", "TL", "TM", "SS")}
+#: {(d, family): coef[i]} of the transport families about TRANSPORT_CENTRES[i] (index of TABLES)
+TRANSPORT_COEFS = {(d, f): np.ascontiguousarray(np.stack([
+    _DATA[f"d{d}_{f}_coef"] if c == LAM_C else _DATA[f"d{d}_{f}_coef_c{i}"] for i, c in enumerate(TRANSPORT_CENTRES)]))
+    for d in (2, 3) for f in ("VL", "VM", "TL", "TM")}
+
+
+@numba.njit(cache=True, inline="always")
+def use_closed_forms(u, lam):
+    """True where the transport closed forms are used for a pair ``(u, lam)`` (else the
+    quadrature): ``0 < lam <= LAM_MAX``, or ``lam <= LAM_TOP`` and ``u lam <= W_MAX``."""
+    if not (lam > 0.0):
+        return False
+    if lam <= LAM_MAX:
+        return True
+    return lam <= LAM_TOP and u * lam <= W_MAX
+
+
+@numba.njit(cache=True, inline="always")
+def centre_index(lam):
+    """Index in TRANSPORT_CENTRES of the expansion used at ``lam``."""
+    if lam < LAM_SPLIT_LO:
+        return 0
+    if lam < LAM_SPLIT_HI:
+        return 1
+    return 2
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always", fastmath=True)
@@ -76,7 +135,14 @@ def _fill(index, coef, n0, n1, n2, pw, out, scale):
 @numba.njit(cache=True, error_model="numpy")
 def eval_family(index, coef, n0, n1, n2, u, lam, out):
     """``out[i, j, k]`` = element ``(i, j, k)`` of a family at ``(u, lam)``, for
-    ``i < n0, j < n1, k < n2`` (real or complex ``u``, ``lam``)."""
+    ``i < n0, j < n1, k < n2`` (real or complex ``u``, ``lam``), coefficients about LAM_C."""
+    eval_family_at(index, coef, n0, n1, n2, u, lam, LAM_C, out)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def eval_family_at(index, coef, n0, n1, n2, u, lam, lam_c, out):
+    """:func:`eval_family` with coefficients ``coef`` about the centre ``lam_c``
+    (``TRANSPORT_COEFS[(d, f)][i]`` about ``TRANSPORT_CENTRES[i]``)."""
     dmax = 0
     for i in range(n0):
         for j in range(n1):
@@ -85,7 +151,7 @@ def eval_family(index, coef, n0, n1, n2, u, lam, out):
     one = u * 0.0 + 1.0
     pw = np.empty((3, dmax + 1)) * one
     v = 1.0 - u
-    w = lam - LAM_C
+    w = lam - lam_c
     pw[0, 0] = one
     pw[1, 0] = one
     pw[2, 0] = one
@@ -107,7 +173,9 @@ def dense_table(d, N, M):
     row ``t`` of ``C``, holding the coefficient of :math:`u^a(1-u)^{D-a}(\lambda-\lambda_c)^b`
     at column ``b*(D+1) + a`` (so the first ``(dl+1)(D+1)`` columns hold all of it, the
     rest are zero); ``R[t] = (position, (dl+1)(D+1))``.  ``VM`` rows still lack the factor
-    ``pq``.  An empty ``C`` (shape (0, 0)) if ``N > N_CF`` or ``M > M_CF``.  Cached.
+    ``pq``.  ``C`` holds these rows for each centre of :data:`TRANSPORT_CENTRES` in turn:
+    row ``i*n_t + t`` (``n_t = R.shape[0]``) about centre ``i`` (the degrees do not depend on
+    the centre).  An empty ``C`` (shape (0, 0)) if ``N > N_CF`` or ``M > M_CF``.  Cached.
     """
     key = (int(d), int(N), int(M))
     if key not in _DENSE:
@@ -132,34 +200,40 @@ def _dense(d, N, M):
         idx = TABLES[(d, f)][0]
         D = max(D, int(idx[: M + 1, :N, :N, 1].max()))
         L = max(L, int(idx[: M + 1, :N, :N, 2].max()))
-    rows = []
+    rows = [[] for _ in TRANSPORT_CENTRES]
     where = []
     binom = np.array([[float(math.comb(n, i)) for i in range(D + 1)] for n in range(D + 1)])
     for fi, f in enumerate(fams):
-        idx, co = TABLES[(d, f)]
+        idx = TABLES[(d, f)][0]
+        cos = TRANSPORT_COEFS[(d, f)]
         for m in range(M + 1):
             for k in range(N):
                 for l in range(N):
                     o, du, dl = (int(v) for v in idx[m, k, l])
-                    blk = co[o:o + (du + 1) * (dl + 1)].reshape(du + 1, dl + 1)
-                    E = np.zeros((L + 1, D + 1))
-                    kk = D - du
-                    for r in range(du + 1):
-                        for i in range(kk + 1):
-                            E[: dl + 1, r + i] += binom[kk, i] * blk[r]
+                    Es = []
+                    for co in cos:
+                        blk = co[o:o + (du + 1) * (dl + 1)].reshape(du + 1, dl + 1)
+                        E = np.zeros((L + 1, D + 1))
+                        kk = D - du
+                        for r in range(du + 1):
+                            for i in range(kk + 1):
+                                E[: dl + 1, r + i] += binom[kk, i] * blk[r]
+                        Es.append(E)
+                    E = Es[-1]   # about LAM_C; the last nonzero lambda power is that of every centre
                     nz = np.nonzero(E.any(axis=1))[0]
                     if nz.size:
-                        rows.append(E.ravel())
+                        for c, Ec in enumerate(Es):
+                            rows[c].append(Ec.ravel())
                         where.append((((fi * (M + 1) + m) * N + k) * N + l, (int(nz[-1]) + 1) * (D + 1)))
-    C = np.ascontiguousarray(np.array(rows))
+    C = np.ascontiguousarray(np.array([r for rc in rows for r in rc]))
     return C, D, L, np.array(where, dtype=np.int64).reshape(-1, 2)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=True)
-def _monomials(D, L, u, lam, mon):
-    r"""``mon[b*(D+1) + a]`` = :math:`u^a(1-u)^{D-a}(\lambda-\lambda_c)^b` for ``a <= D``, ``b <= L``."""
+def _monomials(D, L, u, w, mon):
+    r"""``mon[b*(D+1) + a]`` = :math:`u^a(1-u)^{D-a}w^b` for ``a <= D``, ``b <= L``
+    (:math:`w = \lambda - \lambda_c`)."""
     v = 1.0 - u
-    w = lam - LAM_C
     up = 1.0
     for a in range(D + 1):
         mon[a] = up
@@ -175,12 +249,16 @@ def _monomials(D, L, u, lam, mon):
 
 @numba.njit(cache=True, error_model="numpy", fastmath=True)
 def eval_transport_dense(C, D, L, R, N, M, u, lam, fam, mon):
-    """Evaluate the table ``(C, D, L, R)`` (:func:`dense_table`) into ``fam[4, M+1, N, N]``.
+    """Evaluate the table ``(C, D, L, R)`` (:func:`dense_table`) into ``fam[4, M+1, N, N]``,
+    about the centre :func:`centre_index` ``(lam)``.
 
     ``mon`` is a work array of length >= (D+1)(L+1).  Each row is summed over its
     ``R[t, 1]`` leading columns only (the others are zero).
     """
-    _monomials(D, L, u, lam, mon)
+    ci = centre_index(lam)
+    w = lam - (_C0 if ci == 0 else (_C1 if ci == 1 else _C2))
+    off = ci * R.shape[0]
+    _monomials(D, L, u, w, mon)
     flat = fam.reshape(-1)
     flat[:] = 0.0
     nblk = (M + 1) * N * N
@@ -188,7 +266,7 @@ def eval_transport_dense(C, D, L, R, N, M, u, lam, fam, mon):
     for t in range(R.shape[0]):
         s = 0.0
         for c in range(R[t, 1]):
-            s += C[t, c] * mon[c]
+            s += C[off + t, c] * mon[c]
         r = R[t, 0]
         flat[r] = s * pq if nblk <= r < 2 * nblk else s    # VM rows times pq
 
@@ -196,26 +274,30 @@ def eval_transport_dense(C, D, L, R, N, M, u, lam, fam, mon):
 @numba.njit(cache=True, error_model="numpy", fastmath=True)
 def like_pair_table(C, D, L, R, N, M, H):
     r"""The table ``(C, D, L, R)`` (:func:`dense_table`) at :math:`u = 1/2` (like particles
-    at equal temperatures), a polynomial in :math:`\lambda - \lambda_c`:
-    ``H[b n_r + r] = 2^{-D} sum_a C[t, b(D+1) + a]`` for the element ``r = R[t, 0]``, zero
+    at equal temperatures), a polynomial in :math:`\lambda - \lambda_c` (:math:`\lambda_c` =
+    LAM_C, for :math:`\lambda = 1 + \alpha \ge` LAM_SPLIT_HI):
+    ``H[b n_r + r] = 2^{-D} sum_a C[o + t, b(D+1) + a]`` (``o``: the first row about LAM_C)
+    for the element ``r = R[t, 0]``, zero
     for the elements without a row (every Bernstein basis function of degree ``D`` is
     :math:`2^{-D}` at :math:`u = 1/2`); ``n_r = 4(M+1)N^2``, ``H`` is 1-D, of length >=
     ``n_r (L + 1)``."""
     s = 0.5 ** D
     nr = 4 * (M + 1) * N * N
     H[: nr * (L + 1)] = 0.0
+    off = 2 * R.shape[0]    # the rows about LAM_C = TRANSPORT_CENTRES[2]
     for t in range(R.shape[0]):
         r = R[t, 0]
         for b in range(L + 1):
             acc = 0.0
             for a in range(D + 1):
-                acc += C[t, b * (D + 1) + a]
+                acc += C[off + t, b * (D + 1) + a]
             H[b * nr + r] = s * acc
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=True)
 def eval_like_dense(H, L, N, M, lam, fam, mon):
-    """:func:`eval_transport_dense` at ``u = 1/2`` from :func:`like_pair_table` ``H``.
+    """:func:`eval_transport_dense` at ``u = 1/2`` from :func:`like_pair_table` ``H``
+    (about LAM_C: for ``lam >= LAM_SPLIT_HI``).
 
     ``mon`` is a work array of length >= L+1.
     """

@@ -64,7 +64,7 @@ import numba
 import numpy as np
 
 from .basis import LAG_W, LAG_X, NODES_MAX, laguerre_all
-from .closed_forms import LAM_MAX, LAM_MIN, eval_like_dense, eval_transport_dense, like_pair_table
+from .closed_forms import LAM_SPLIT_HI, eval_like_dense, eval_transport_dense, like_pair_table, use_closed_forms
 from .integrals import pair_transport_quadrature, transport_work
 
 __all__ = ["solve_transport", "make_workspace", "collision_matrices", "source_vectors", "TRANSPORT_OUTPUTS",
@@ -127,11 +127,12 @@ def make_workspace(N, M):
 
 @numba.njit(cache=True, error_model="numpy")
 def _pair(d, N, M, u, lam, cf, fam, mon, work, like):
-    """Families of one pair: closed forms inside their lambda window (``like``: the table
-    at u = 1/2, :func:`.closed_forms.like_pair_table`, or empty), else the quadrature."""
+    """Families of one pair: closed forms where :func:`.closed_forms.use_closed_forms`
+    (every physical pair up to lambda = 1e6; ``like``: the table at u = 1/2 about 3/2,
+    :func:`.closed_forms.like_pair_table`, or empty), else the quadrature."""
     C, D, L, R = cf
-    if C.shape[0] > 0 and LAM_MIN <= lam <= LAM_MAX:
-        if like.shape[0] > 0:
+    if C.shape[0] > 0 and use_closed_forms(u, lam):
+        if like.shape[0] > 0 and lam >= LAM_SPLIT_HI:
             eval_like_dense(like, L, N, M, lam, fam, mon)
         else:
             eval_transport_dense(C, D, L, R, N, M, u, lam, fam, mon)
