@@ -368,7 +368,7 @@ def hcs_state(m, gamma, d, hcs_order, equipartition):
     return _hcs_record(b, gamma, m.x1, m.x2, equipartition, 0.0)
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+@stage
 def hcs_state_at_root(m, gamma, d, hcs_order):
     r""":func:`hcs_state` at the root of :math:`\zeta_1^* = \zeta_2^*` next to ``gamma``.
 
