@@ -772,7 +772,7 @@ def uses_gmd06_closed_forms(sonine, hcs_order, closure):
     """True where :func:`transport_stage` evaluates the GMD06 closed forms
     (:func:`gmd06_transport`): the GMD06 scheme (``sonine = 0``) with GMD06's HCS
     (``hcs_order <= 1``, linear closure)."""
-    return sonine == 0 and hcs_order <= 1 and closure == 0
+    return (sonine == 0) & (hcs_order <= 1) & (closure == 0)  # no short circuit: inlined without phi nodes
 
 
 @stage
