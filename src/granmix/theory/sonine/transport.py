@@ -89,7 +89,7 @@ def source_rule(d):
     return SRC_X[int(d) - 2], SRC_W[int(d) - 2]
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _norm(k, r, d):
     """Norm (d/2)_{k+r}/k! of the Sonine function of order k and rank r (basis.sonine_norm)."""
     out = 1.0
@@ -373,6 +373,29 @@ def _set2(v, a, b):
 
 
 @numba.njit(cache=True, error_model="numpy")
+def _restrict(LVc, LTc, SAc, SBc, SCc, SDc, Nc, Nv, Nt, LV, LT, SA, SB, SC, SD):
+    """Copy the orders ``< Nv`` (vector) and ``< Nt`` (tensor) of the order-``Nc`` matrices and sources."""
+    for i in range(2):
+        for k in range(Nv):
+            for j in range(2):
+                for l in range(Nv):
+                    LV[i * Nv + k, j * Nv + l] = LVc[i * Nc + k, j * Nc + l]
+    for i in range(2):
+        for k in range(Nt):
+            for j in range(2):
+                for l in range(Nt):
+                    LT[i * Nt + k, j * Nt + l] = LTc[i * Nc + k, j * Nc + l]
+    for i in range(2):
+        for k in range(Nv):
+            SA[i * Nv + k] = SAc[i * Nc + k]
+            SB[i * Nv + k] = SBc[i * Nc + k]
+            SC[i * Nv + k] = SCc[i * Nc + k]
+    for i in range(2):
+        for k in range(Nt):
+            SD[i * Nt + k] = SDc[i * Nc + k]
+
+
+@numba.njit(cache=True, error_model="numpy")
 def solve_transport(d, N, scheme, M, x1, mass_ratio, mu12, mu21, s11, s22, alpha11, alpha22,
                     alpha12, gamma1, gamma2, zeta, dzeta, dgamma1, dgamma2, aref, daref, cf, ws, out):
     r"""Solve the order-``N`` Chapman–Enskog problem; fill ``out`` (:data:`TRANSPORT_OUTPUTS`).
@@ -433,25 +456,10 @@ def solve_transport(d, N, scheme, M, x1, mass_ratio, mu12, mu21, s11, s22, alpha
     SA, SB, SC, SD, tmp, tmpt, r1, r2, c, b, a, dd = (vecw[0, :nv], vecw[1, :nv], vecw[2, :nv], vecw[3, :nt],
                                                       vecw[4, :nv], vecw[5, :nt], vecw[6, :nv], vecw[7, :nv],
                                                       vecw[8, :nv], vecw[9, :nv], vecw[10, :nv], vecw[11, :nt])
-    # restrict to the orders of each problem
-    for i in range(2):
-        for k in range(Nv):
-            for j in range(2):
-                for l in range(Nv):
-                    LV[i * Nv + k, j * Nv + l] = LVc[i * Nc + k, j * Nc + l]
-    for i in range(2):
-        for k in range(Nt):
-            for j in range(2):
-                for l in range(Nt):
-                    LT[i * Nt + k, j * Nt + l] = LTc[i * Nc + k, j * Nc + l]
-    for i in range(2):
-        for k in range(Nv):
-            SA[i * Nv + k] = SAc[i * Nc + k]
-            SB[i * Nv + k] = SBc[i * Nc + k]
-            SC[i * Nv + k] = SCc[i * Nc + k]
-    for i in range(2):
-        for k in range(Nt):
-            SD[i * Nt + k] = SDc[i * Nc + k]
+    if Nv == Nc and Nt == Nc:   # the consistent scheme: the collision matrices and sources as they are
+        LV, LT, SA, SB, SC, SD = LVc, LTc, SAc, SBc, SCc, SDc
+    else:
+        _restrict(LVc, LTc, SAc, SBc, SCc, SDc, Nc, Nv, Nt, LV, LT, SA, SB, SC, SD)
     if scheme == SCHEME_GMD06:   # mass rows see only the mass unknowns
         for i in range(2):
             for j in range(2):
