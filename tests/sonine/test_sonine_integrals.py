@@ -226,6 +226,33 @@ def test_compact_table_equals_family_polynomials(d, N, M):
             np.testing.assert_allclose(fam[fi], ref, rtol=0, atol=3e-12 * np.max(np.abs(ref[0])))
 
 
+@pytest.mark.parametrize("d", [2, 3])
+@pytest.mark.parametrize("N, M", [(1, 0), (4, 2), (6, 3)])
+def test_two_pairs_in_one_pass_equal_one_at_a_time(d, N, M):
+    """``eval_transport_dense2`` (the two cross pairs of a point about a shared centre, one pass
+    over the table) gives each pair's families as ``eval_transport_dense`` does, element by
+    element the same sum of the same products (so equal to a few roundings of the block)."""
+    if N > CF.N_CF or M > CF.M_CF:
+        pytest.skip("beyond the generated closed forms")
+    C, D, L, R = CF.dense_table(d, N, M)
+    rng = np.random.default_rng(5)
+    nmon = (D + 1) * (L + 1)
+    mon = np.full(2 * nmon, np.nan)
+    for lam in _lam_samples(rng, 3):
+        ci = CF.centre_index(lam)
+        lo = (0.0, CF.LAM_SPLIT_LO, CF.LAM_SPLIT_HI)[ci]
+        hi = (CF.LAM_SPLIT_LO, CF.LAM_SPLIT_HI, CF.LAM_MAX)[ci]
+        lam2 = rng.uniform(max(lo, 1e-3), hi)
+        assert CF.centre_index(lam2) == ci
+        u1, u2 = rng.uniform(0.02, 0.98, 2)
+        f1, f2, g1, g2 = (np.full((4, M + 1, N, N), np.nan) for _ in range(4))
+        CF.eval_transport_dense2(C, D, L, R, N, M, u1, lam, u2, lam2, f1, f2, mon[:nmon], mon[nmon:])
+        CF.eval_transport_dense(C, D, L, R, N, M, u1, lam, g1, mon)
+        CF.eval_transport_dense(C, D, L, R, N, M, u2, lam2, g2, mon)
+        for f, g in ((f1, g1), (f2, g2)):
+            np.testing.assert_allclose(f, g, rtol=0, atol=1e-14 * np.max(np.abs(g)))
+
+
 def test_transport_centres_are_one_polynomial():
     """The three stored expansions (about 0, 3/4, 3/2) are the same polynomial: at a lambda
     where all three are well conditioned they agree to rounding of the block."""

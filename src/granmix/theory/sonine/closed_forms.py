@@ -48,7 +48,7 @@ import numba
 import numpy as np
 
 __all__ = ["N_CF", "M_CF", "K_S", "LAM_C", "LAM_MIN", "LAM_MAX", "TRANSPORT_CENTRES", "LAM_SPLIT_LO",
-           "LAM_SPLIT_HI", "LAM_TOP", "W_MAX", "TABLES", "TRANSPORT_COEFS", "use_closed_forms", "centre_index",
+           "LAM_SPLIT_HI", "LAM_TOP", "W_MAX", "TABLES", "TRANSPORT_COEFS", "use_closed_forms", "centre_index", "eval_transport_dense2",
            "eval_family", "eval_family_at", "dense_table",
            "empty_table", "eval_transport_dense", "like_pair_table", "eval_like_dense", "eval_scalar_family"]
 
@@ -269,6 +269,42 @@ def eval_transport_dense(C, D, L, R, N, M, u, lam, fam, mon):
             s += C[off + t, c] * mon[c]
         r = R[t, 0]
         flat[r] = s * pq if nblk <= r < 2 * nblk else s    # VM rows times pq
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=True)
+def eval_transport_dense2(C, D, L, R, N, M, u1, lam1, u2, lam2, fam1, fam2, mon1, mon2):
+    """:func:`eval_transport_dense` of two pairs about the same centre (``centre_index(lam1)
+    == centre_index(lam2)``, not checked) in one pass over the table: ``fam1`` at
+    ``(u1, lam1)``, ``fam2`` at ``(u2, lam2)``, each element summed in the same order as by
+    :func:`eval_transport_dense` (the two cross pairs of a point share the centre: the
+    table is read once).  ``mon1``, ``mon2``: work arrays of length >= (D+1)(L+1).
+    """
+    ci = centre_index(lam1)
+    c = _C0 if ci == 0 else (_C1 if ci == 1 else _C2)
+    off = ci * R.shape[0]
+    _monomials(D, L, u1, lam1 - c, mon1)
+    _monomials(D, L, u2, lam2 - c, mon2)
+    flat1 = fam1.reshape(-1)
+    flat2 = fam2.reshape(-1)
+    flat1[:] = 0.0
+    flat2[:] = 0.0
+    nblk = (M + 1) * N * N
+    pq1 = np.sqrt(u1 * (1.0 - u1))
+    pq2 = np.sqrt(u2 * (1.0 - u2))
+    for t in range(R.shape[0]):
+        s1 = 0.0
+        s2 = 0.0
+        for k in range(R[t, 1]):
+            v = C[off + t, k]
+            s1 += v * mon1[k]
+            s2 += v * mon2[k]
+        r = R[t, 0]
+        if nblk <= r < 2 * nblk:    # VM rows times pq
+            flat1[r] = s1 * pq1
+            flat2[r] = s2 * pq2
+        else:
+            flat1[r] = s1
+            flat2[r] = s2
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=True)

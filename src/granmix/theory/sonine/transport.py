@@ -64,7 +64,8 @@ import numba
 import numpy as np
 
 from .basis import LAG_W, LAG_X, NODES_MAX, laguerre_all
-from .closed_forms import LAM_SPLIT_HI, eval_like_dense, eval_transport_dense, like_pair_table, use_closed_forms
+from .closed_forms import (LAM_SPLIT_HI, centre_index, eval_like_dense, eval_transport_dense,
+                           eval_transport_dense2, like_pair_table, use_closed_forms)
 from .integrals import pair_transport_quadrature, transport_work
 
 __all__ = ["solve_transport", "make_workspace", "collision_matrices", "source_vectors", "TRANSPORT_OUTPUTS",
@@ -188,10 +189,20 @@ def collision_matrices(d, N, M, x, theta, s, alpha_self, alpha12, mu_ji, aref, c
             else:
                 _pair(d, N, M, 0.5, 1.0 + alpha_self[i], cf, fs[i], mon, work, like)
             cache[i] = alpha_self[i]
-        j = 1 - i
-        u = theta[j] / (theta[i] + theta[j])
-        _pair(d, N, M, u, mu_ji[i] * (1.0 + alpha12) / u, cf, fc[i], mon, work, like[:0])
     cache[2] = key
+    # cross collisions: u = theta_j/(theta_i + theta_j), lambda = mu_ji (1 + alpha12)/u
+    u1 = theta[1] / (theta[0] + theta[1])
+    u2 = theta[0] / (theta[1] + theta[0])
+    lam1 = mu_ji[0] * (1.0 + alpha12) / u1
+    lam2 = mu_ji[1] * (1.0 + alpha12) / u2
+    C, D, L, R = cf
+    nmon = (D + 1) * (L + 1)
+    if (C.shape[0] > 0 and use_closed_forms(u1, lam1) and use_closed_forms(u2, lam2)
+            and centre_index(lam1) == centre_index(lam2) and 2 * nmon <= mon.shape[0]):
+        eval_transport_dense2(C, D, L, R, N, M, u1, lam1, u2, lam2, fc[0], fc[1], mon[:nmon], mon[nmon:])
+    else:
+        _pair(d, N, M, u1, lam1, cf, fc[0], mon, work, like[:0])
+        _pair(d, N, M, u2, lam2, cf, fc[1], mon, work, like[:0])
     for i in range(2):
         j = 1 - i
         prs = x[i] * s[i] * sp * math.sqrt(2.0 / theta[i])
