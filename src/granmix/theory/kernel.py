@@ -8,8 +8,9 @@ What is here is the control flow that cannot be branch-free (the iterations for 
 ratio -- Newton on the self-collision part of the Maxwellian condition, secant steps with
 cumulants, a safeguarded Newton iteration, and bracketing with Brent's method as the fallbacks;
 implicit differentiation for the :math:`x_1`-derivatives) and the status flags.  The stages are
-``jitable``: compiled when called from the kernel, plain
-Python when called from Python (for inspection, benchmarks and the derivation tool).
+``stage`` functions (:func:`granmix._jit.stage`): compiled into the kernel's loop when called
+from it, plain Python when called from Python (for inspection, benchmarks and the derivation
+tool).
 
 Stage contract (``d`` float dimension, ``sonine`` int code with 0 = the GMD06 scheme,
 ``hcs_order`` int, ``equipartition`` bool -- explicit arguments, never globals):
@@ -320,8 +321,8 @@ def _maxwellian_root(m, steptol):
     :math:`c_0 + S' > 0`, since :math:`b_0 < 0`), in its cancellation-free form.  Convergence is
     quadratic, like Newton on :math:`G`, but only the bounded, slowly varying :math:`S` is
     linearised: 4.3 iterations on average to a step of 1e-8 on the benchmark domain (d = 3), each
-    with real arithmetic only (Newton on :math:`G` from a fixed-point start: 4.1 dual iterations,
-    about 40 ns more per point).  Converged when a step is below ``steptol`` relative to
+    with real arithmetic only (Newton on :math:`G` in dual numbers from a fixed-point start: 4.1
+    iterations and about 16 ns more per point, measured alone).  Converged when a step is below ``steptol`` relative to
     :math:`\gamma` (the error is then of the order of the square of that step);
     ``ok = False`` (the caller falls back to :func:`_solve_gamma`) when :math:`c_0 + S' \le 0`,
     an iterate is not finite and positive, or after ``_QUADRATIC_MAXIT`` iterations.
