@@ -48,9 +48,9 @@ import numba
 import numpy as np
 
 __all__ = ["N_CF", "M_CF", "K_S", "LAM_C", "LAM_MIN", "LAM_MAX", "TRANSPORT_CENTRES", "LAM_SPLIT_LO",
-           "LAM_SPLIT_HI", "LAM_TOP", "W_MAX", "TABLES", "TRANSPORT_COEFS", "use_closed_forms", "centre_index", "eval_transport_dense2",
-           "eval_family", "eval_family_at", "dense_table",
-           "empty_table", "eval_transport_dense", "like_pair_table", "eval_like_dense", "eval_scalar_family"]
+           "LAM_SPLIT_HI", "LAM_TOP", "W_MAX", "TABLES", "TRANSPORT_COEFS", "use_closed_forms", "centre_index",
+           "eval_family", "eval_family_at", "dense_table", "empty_table", "eval_transport_dense",
+           "eval_transport_dense2", "like_pair_table", "eval_like_dense", "eval_scalar_family"]
 
 
 def _load():
