@@ -132,3 +132,38 @@ def test_first_sonine_negativity_flag_equals_the_scan(d):
     assert np.all(np.diff(v) > 0)
     tol = NEGATIVE_FRACTION_TOL
     assert _negative_fraction_k1(d, below)[0] <= 0.9 * tol < _negative_fraction_k1(d, 1.001 * below)[0]
+
+
+@pytest.mark.parametrize("closure", list(CLOSURES.values()))
+@pytest.mark.parametrize("K", [2, 3])
+@pytest.mark.parametrize("d", [2.0, 3.0])
+def test_jacobian_with_families_held_fixed(d, K, closure):
+    """``_jacobian`` evaluates the unlike-particle families once for the columns of the Sonine
+    coefficients (they depend on gamma only): its Jacobian and zeta_1 gradient equal complex
+    steps of the whole residual in every column (to rounding) and central differences."""
+    from granmix.theory.sonine import hcs as H
+
+    x1, mu12, mu21, s11, s22, a11, a22, a12 = 0.3, 0.8, 0.2, 1.3, 0.7, 0.8, 0.7, 0.75
+    fself = H.self_families(d, K, a11, a22)
+    n = 2 * K + 1
+    z = np.array([0.2] + [0.01 * (-1) ** k / (k + 1) for k in range(n - 1)])
+    J, gz = np.zeros((n, n)), np.zeros(n)
+    H._jacobian(d, K, closure, x1, z, mu12, mu21, s11, s22, a12, fself, J, gz)
+    h = 1e-30
+    Jc, gc, Jf = np.zeros((n, n)), np.zeros(n), np.zeros((n, n))
+    for c in range(n):
+        zc = z.astype(complex)
+        zc[c] += 1j * h
+        rc = np.zeros(n, complex)
+        z1, _ = H._residual_z(d, K, closure, x1, zc, mu12, mu21, s11, s22, a12, fself, rc)
+        Jc[:, c], gc[c] = rc.imag / h, z1.imag / h
+        e = np.zeros(n)
+        e[c] = 1e-6
+        rp, rm = np.zeros(n), np.zeros(n)
+        H._residual_z(d, K, closure, x1, z + e, mu12, mu21, s11, s22, a12, fself, rp)
+        H._residual_z(d, K, closure, x1, z - e, mu12, mu21, s11, s22, a12, fself, rm)
+        Jf[:, c] = (rp - rm) / 2e-6
+    scale = np.abs(Jc).max()
+    assert np.abs(J - Jc).max() <= 1e-14 * scale
+    assert np.abs(gz - gc).max() <= 1e-14 * np.abs(gc).max()
+    assert np.abs(J - Jf).max() <= 1e-8 * scale

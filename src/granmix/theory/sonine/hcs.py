@@ -75,7 +75,7 @@ from .integrals import pair_scalar_family
 from .transport import _lu_solve
 
 __all__ = ["CLOSURE_LINEAR", "CLOSURE_QUADRATIC", "CLOSURE_FULL", "CLOSURES", "K_MAX", "hcs_residual",
-           "solve_hcs_order", "HCS_OUTPUTS"]
+           "hcs_residual_at", "cross_families", "solve_hcs_order", "HCS_OUTPUTS"]
 
 CLOSURE_LINEAR = 0
 CLOSURE_QUADRATIC = 1
@@ -132,19 +132,39 @@ def hcs_residual(d, K, closure, x1, gamma, a, mu12, mu21, s11, s22, alpha12, fse
     zeta1, zeta2 : the partial cooling rates (same dtype as ``gamma``/``a``).
     """
     one = gamma * 0.0 + x1 * 0.0 + a[0, 0] * 0.0 + 1.0
-    x = (x1 * one, (1.0 - x1) * one)
+    nk = K + 2
+    fc = np.zeros((2, nk, nk, nk)) * one
+    cross_families(d, K, x1, gamma, mu12, mu21, alpha12, fc)
+    return hcs_residual_at(d, K, closure, x1, gamma, a, mu12, mu21, s11, s22, fself, fc, res)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def cross_families(d, K, x1, gamma, mu12, mu21, alpha12, fc):
+    """Unlike-particle families ``SS`` of the pairs (1, 2) and (2, 1) into ``fc[0]``,
+    ``fc[1]`` (array ``(2, K+2, K+2, K+2)``): they depend on the temperature ratio ``gamma``
+    (and ``x1``), not on the Sonine coefficients."""
     g1 = gamma / (x1 * gamma + (1.0 - x1))
     g2 = 1.0 / (x1 * gamma + (1.0 - x1))
     th = (1.0 / (mu21 * g1), 1.0 / (mu12 * g2))
     mu_ji = (mu21, mu12)
-    s = (s11, s22)
-    sp = 2.0 * math.pi ** ((d - 1.0) / 2.0) / math.gamma(d / 2.0)
-    nk = K + 2
-    fc = np.zeros((2, nk, nk, nk)) * one
     for i in range(2):
         j = 1 - i
         u = th[j] / (th[i] + th[j])
         _families(d, K, u, mu_ji[i] * (1.0 + alpha12) / u, fc[i])
+
+
+@numba.njit(cache=True, error_model="numpy")
+def hcs_residual_at(d, K, closure, x1, gamma, a, mu12, mu21, s11, s22, fself, fc, res):
+    """:func:`hcs_residual` with the unlike-particle families ``fc`` given
+    (:func:`cross_families` at the same ``x1``, ``gamma``)."""
+    one = gamma * 0.0 + x1 * 0.0 + a[0, 0] * 0.0 + 1.0
+    x = (x1 * one, (1.0 - x1) * one)
+    g1 = gamma / (x1 * gamma + (1.0 - x1))
+    g2 = 1.0 / (x1 * gamma + (1.0 - x1))
+    th = (1.0 / (mu21 * g1), 1.0 / (mu12 * g2))
+    s = (s11, s22)
+    sp = 2.0 * math.pi ** ((d - 1.0) / 2.0) / math.gamma(d / 2.0)
+    nk = K + 2
     # collision moments split by their degree in the Sonine coefficients (0, 1, 2)
     C = np.zeros((3, 2, nk)) * one
     for i in range(2):
@@ -203,16 +223,38 @@ def _residual_z(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, res)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _jacobian(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, J):
+def _residual_z_at(d, K, closure, x1, z, mu12, mu21, s11, s22, fself, fc, res):
+    a = np.zeros((2, K + 2)) * (z[0] * 0.0 + 1.0)
+    s = _unpack(z, K, a)
+    return hcs_residual_at(d, K, closure, x1, np.exp(s), a, mu12, mu21, s11, s22, fself, fc, res)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _jacobian(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, J, gz):
+    """Jacobian ``J`` of the residual in z = (ln gamma, a) by complex steps, and in ``gz`` the
+    gradient of zeta_1* (the same evaluations).  The unlike-particle families depend on
+    ln gamma only: they are evaluated with the step for the first column, once at the real
+    gamma for the columns of the Sonine coefficients."""
     n = 2 * K + 1
     h = 1e-30
     zc = z.astype(np.complex128)
     rc = np.zeros(n, dtype=np.complex128)
-    for c in range(n):
+    zc[0] = complex(z[0], h)
+    z1c, _ = _residual_z(d, K, closure, x1, zc, mu12, mu21, s11, s22, alpha12, fself, rc)
+    for r in range(n):
+        J[r, 0] = rc[r].imag / h
+    gz[0] = z1c.imag / h
+    zc[0] = z[0]
+    nk = K + 2
+    fr = np.zeros((2, nk, nk, nk))
+    cross_families(d, K, x1, math.exp(z[0]), mu12, mu21, alpha12, fr)
+    fc = fr.astype(np.complex128)
+    for c in range(1, n):
         zc[c] = complex(z[c], h)
-        _residual_z(d, K, closure, x1, zc, mu12, mu21, s11, s22, alpha12, fself, rc)
+        z1c, _ = _residual_z_at(d, K, closure, x1, zc, mu12, mu21, s11, s22, fself, fc, rc)
         for r in range(n):
             J[r, c] = rc[r].imag / h
+        gz[c] = z1c.imag / h
         zc[c] = z[c]
 
 
@@ -222,13 +264,14 @@ def _newton(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, maxit):
     n = 2 * K + 1
     r = np.zeros(n)
     J = np.zeros((n, n))
+    gz = np.zeros(n)
     rt = np.zeros(n)
     _residual_z(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, r)
     nr = np.sqrt(np.sum(r * r))
     for it in range(maxit):
         if not math.isfinite(nr):
             return False, it
-        _jacobian(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, J)
+        _jacobian(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, J, gz)
         dz = -r.copy()
         if _lu_solve(J.copy(), dz) == 0.0:  # singular Jacobian
             return False, it
@@ -325,7 +368,8 @@ def solve_hcs_order(d, K, closure, x1, mu12, mu21, s11, s22, alpha11, alpha22, a
     out[3] = zeta1
     # implicit differentiation: J dz/dx1 = -dR/dx1 (complex step in x1 at fixed z)
     J = np.zeros((n, n))
-    _jacobian(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, J)
+    gz = np.zeros(n)
+    _jacobian(d, K, closure, x1, z, mu12, mu21, s11, s22, alpha12, fself, J, gz)
     h = 1e-30
     zc = z.astype(np.complex128)
     rc = np.zeros(n, dtype=np.complex128)
@@ -339,14 +383,10 @@ def solve_hcs_order(d, K, closure, x1, mu12, mu21, s11, s22, alpha11, alpha22, a
     dz = -rx
     if _lu_solve(J.copy(), dz) == 0.0:
         ok = False
-    # total derivative of zeta1 = partial along x1 + along z
-    zcz = z.astype(np.complex128)
+    # total derivative of zeta1 = partial along x1 + along z (gz: from the Jacobian's evaluations)
     dzeta = zc1.imag / h
     for c in range(n):
-        zcz[c] = complex(z[c], h)
-        z1c, _ = _residual_z(d, K, closure, x1, zcz, mu12, mu21, s11, s22, alpha12, fself, rc)
-        dzeta += dz[c] * z1c.imag / h
-        zcz[c] = z[c]
+        dzeta += dz[c] * gz[c]
     dgamma = gamma * dz[0]
     out[4] = dzeta
     out[5] = dgamma
