@@ -138,14 +138,21 @@ def hcs_residual(d, K, closure, x1, gamma, a, mu12, mu21, s11, s22, alpha12, fse
     return hcs_residual_at(d, K, closure, x1, gamma, a, mu12, mu21, s11, s22, fself, fc, res)
 
 
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _thetas(x1, gamma, mu12, mu21):
+    """``(theta_1, theta_2)``, theta_i = 1/(mu_ji gamma_i) with gamma_1 = gamma/(x1 gamma + x2),
+    gamma_2 = 1/(x1 gamma + x2)."""
+    g1 = gamma / (x1 * gamma + (1.0 - x1))
+    g2 = 1.0 / (x1 * gamma + (1.0 - x1))
+    return 1.0 / (mu21 * g1), 1.0 / (mu12 * g2)
+
+
 @numba.njit(cache=True, error_model="numpy")
 def cross_families(d, K, x1, gamma, mu12, mu21, alpha12, fc):
     """Unlike-particle families ``SS`` of the pairs (1, 2) and (2, 1) into ``fc[0]``,
     ``fc[1]`` (array ``(2, K+2, K+2, K+2)``): they depend on the temperature ratio ``gamma``
     (and ``x1``), not on the Sonine coefficients."""
-    g1 = gamma / (x1 * gamma + (1.0 - x1))
-    g2 = 1.0 / (x1 * gamma + (1.0 - x1))
-    th = (1.0 / (mu21 * g1), 1.0 / (mu12 * g2))
+    th = _thetas(x1, gamma, mu12, mu21)
     mu_ji = (mu21, mu12)
     for i in range(2):
         j = 1 - i
@@ -159,9 +166,7 @@ def hcs_residual_at(d, K, closure, x1, gamma, a, mu12, mu21, s11, s22, fself, fc
     (:func:`cross_families` at the same ``x1``, ``gamma``)."""
     one = gamma * 0.0 + x1 * 0.0 + a[0, 0] * 0.0 + 1.0
     x = (x1 * one, (1.0 - x1) * one)
-    g1 = gamma / (x1 * gamma + (1.0 - x1))
-    g2 = 1.0 / (x1 * gamma + (1.0 - x1))
-    th = (1.0 / (mu21 * g1), 1.0 / (mu12 * g2))
+    th = _thetas(x1, gamma, mu12, mu21)
     s = (s11, s22)
     sp = 2.0 * math.pi ** ((d - 1.0) / 2.0) / math.gamma(d / 2.0)
     nk = K + 2
