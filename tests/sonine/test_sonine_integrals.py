@@ -63,7 +63,8 @@ def test_generated_rules_are_current():
 def test_generated_closed_forms_are_current():
     """Regenerating the closed forms (exact arithmetic, python-flint) gives no diff: every
     element of orders k, l < 3, m <= 2 (HCS family <= 3) is recomputed and compared bit by
-    bit with the stored table (the whole table: ``--check``, about a minute)."""
+    bit with the stored table, about every centre (SS included:
+    test_regeneration_check_covers_every_ss_centre; the whole table: ``--check``, about a minute)."""
     pytest.importorskip("flint")
     r = subprocess.run([sys.executable, str(ROOT / "tools/derive/sonine_closed_forms.py"),
                         "--check-subset", "3", "2", "3"], capture_output=True, text=True)
@@ -273,15 +274,151 @@ def test_transport_centres_are_one_polynomial():
                     assert np.max(np.abs(v[f] - vals[1][f])) <= 2e-12 * scale
 
 
+#: the closed forms against the exact polynomials, relative to the Maxwellian block of the family
+#: (N = 6, M = 4, 0.02 <= u <= 0.98, 0.05 <= lambda <= 4): measured <= 7.7e-14 at the sample of
+#: test_closed_forms_equal_quadrature, <= 9.2e-14 at _TRANSPORT_EXACT_POINTS, <= 5.6e-14 on a
+#: 9 x 14 grid (the largest near lambda = 4, TL at m = M_CF), with numba code for the host (AMD
+#: EPYC, znver3) or generic, nehalem, sandybridge CPUs and four OpenBLAS kernels
+_CF_EXACT_TOL = 3e-13
+#: the quadrature against the exact polynomials, same scale: measured <= 1.9e-12 at the sample,
+#: <= 7.9e-12 at _TRANSPORT_EXACT_POINTS, <= 8.7e-12 on the grid (u = 0.98, lambda = 0.05, TM at
+#: m = M_CF; it grows as u -> 1 and lambda -> 0).  Its rounding: the machine changes it by up to
+#: 1e-12 (0.7e-12 ... 1.9e-12 at the sample, 4.4e-12 ... 8.7e-12 at the corner)
+_QUAD_TOL = 2e-11
+#: points (q, p) = (a/c, b/c) on the unit circle (u = q^2, 1 - u = p^2 rational) and lambda, near
+#: the sample points where the quadrature differs most from the closed forms (u = 0.98 and 0.9 at
+#: lambda = 0.05, u = 0.384 at lambda = 3.75) and on the old window about 3/2 (lambda = 0.5)
+_TRANSPORT_EXACT_POINTS = [((195, 28, 197), 0.05), ((900, 301, 949), 0.05),
+                           ((368, 465, 593), 3.751503319578557), ((696, 697, 985), 0.5)]
+
+
+class _PointContext:
+    """Stands in for the polynomial context of ``transport_families`` (variables g, h, q, p, lam)
+    with q, p, lam fixed rationals: its polynomials are in the velocity components g, h alone."""
+
+    def __init__(self, q, p, lam):
+        import flint
+
+        self.ctx = flint.fmpq_mpoly_ctx.get(("g", "h"), "lex")
+        self.values = [flint.fmpq(x.numerator, x.denominator) for x in (q, p, lam)]
+
+    def gens(self):
+        return tuple(self.ctx.gens()) + tuple(self.values)
+
+    def from_dict(self, dct):
+        return self.ctx.from_dict({e[:2]: c for e, c in dct.items()})
+
+
+@functools.lru_cache(maxsize=None)
+def _omega_moment(a, b):
+    """E_parallel[g_+ g^a h^b] 2 sqrt(pi) as the generator's ``_omega`` has it (b even)."""
+    import flint
+
+    from derive import sonine_closed_forms as G
+
+    return flint.fmpq(math.factorial(a // 2) * G._dfact(b), 2 ** (b // 2))
+
+
+def _omega_point(poly):
+    """The generator's ``_omega`` of a polynomial in g, h alone: a number, as {(0, 0, 0): value}."""
+    from fractions import Fraction as Fr
+
+    import flint
+
+    s = flint.fmpq(0)
+    for (a, b), c in zip(poly.monoms(), poly.coeffs()):
+        if b % 2 == 0:
+            assert a % 2 == 0
+            s += c * _omega_moment(int(a), int(b))
+    return {(0, 0, 0): Fr(int(s.p), int(s.q))} if s else {}
+
+
+@functools.lru_cache(maxsize=None)
+def _transport_exact_point(d, abc, lam, N=None, M=None):
+    """The exact families (orders k, l < N, m <= M: default N_CF, M_CF) at q = a/c, p = b/c and
+    the double ``lam``, as {(family, m, k, l): Fraction} (VM: the value itself, the factor pq
+    included): the derivation of ``transport_families`` (tools/derive, exact arithmetic) run
+    with (q, p, lam) fixed, so that it integrates polynomials in g, h only (under 1 s a point;
+    the polynomials in (u, lam) of N = 6, M = 4 take 25 s a dimension)."""
+    from fractions import Fraction as Fr
+    from unittest import mock
+
+    from derive import sonine_closed_forms as G
+
+    a, b, c = abc
+    assert a * a + b * b == c * c
+    q, p = Fr(a, c), Fr(b, c)
+    N = CF.N_CF if N is None else N
+    M = CF.M_CF if M is None else M
+    with mock.patch.multiple(G, _ctx=lambda: _PointContext(q, p, Fr(lam)), _omega=_omega_point,
+                             _to_ul=lambda dct, odd=False: {(0, 0): dct.get((0, 0, 0), 0), "D": 0}):
+        out = G.transport_families(d, N, M)
+    return {key: v[(0, 0)] for key, v in out.items()}
+
+
+def _transport_exact_array(d, abc, lam):
+    """``_transport_exact_point`` as an array [4, M_CF + 1, N_CF, N_CF] of floats, normalised as
+    the closed forms and the quadrature, at u = float(q^2): the exact value at q^2 and the first
+    order in u - q^2 (|u - q^2| <= 1.1e-16 u; the derivative from the quadrature), <= 1.4e-14 of
+    the block at these points."""
+    from fractions import Fraction as Fr
+
+    N, M = CF.N_CF, CF.M_CF
+    a, b, c = abc
+    U = Fr(a * a, c * c)
+    u = float(U)
+    E = np.zeros((4, M + 1, N, N))
+    for (f, m, k, l), v in _transport_exact_point(d, abc, lam).items():
+        E[("VL", "VM", "TL", "TM").index(f), m, k, l] = float(v) / (2 * math.sqrt(math.pi))
+    h = 1e-6
+    dq = []
+    for x in (u + h, u - h):
+        Q = np.zeros((4, M + 1, N, N))
+        pair_transport_families(float(d), N, M, x, lam, Q[0], Q[1], Q[2], Q[3])
+        dq.append(Q)
+    return u, E + float(Fr(u) - U) * (dq[0] - dq[1]) / (2 * h)
+
+
+def _check_point_derivation(d, N=3, M=2):
+    """``_transport_exact_point`` (the generator run with q, p, lambda fixed) gives the
+    generator's polynomials in (u, lambda) evaluated at the point, exactly (orders N, M)."""
+    from fractions import Fraction as Fr
+
+    from derive import sonine_closed_forms as G
+
+    polys = G.transport_families(d, N, M)
+    abc, lam = _TRANSPORT_EXACT_POINTS[0]
+    U, L = Fr(abc[0] ** 2, abc[2] ** 2), Fr(lam)
+    pts = _transport_exact_point(d, abc, lam, N, M)
+    assert set(pts) == set(polys)
+    for key, P in polys.items():
+        P = dict(P)
+        D = P.pop("D", 0)
+        v = sum(c * U**r * (1 - U)**(D - r) * L**t for (r, t), c in P.items())
+        if key[0] == "VM":
+            v *= Fr(abc[0] * abc[1], abc[2] ** 2)     # pq
+        assert pts[key] == v, (d, key)
+
+
 @pytest.mark.parametrize("d", [2, 3])
 def test_closed_forms_equal_quadrature(d):
-    """Two exact evaluations (exact rational closed forms / Gauss rules) agree to rounding,
-    relative to the scale of the Maxwellian block, where the closed forms are used and the
-    quadrature is accurate (0.05 <= lambda <= 4, 0.02 <= u <= 0.98: on each of the three
-    expansions and at their joins).  About 3/2 alone this fails by up to 4e-10 at lambda = 0.05
-    (and by 2e-12 at lambda = 0.5, N = 6, M = 4: the old window).  Below lambda = 0.05 and above
-    4 the quadrature loses digits itself (1.7e-9 of the block at lambda = 6e-3, 1e-8 at 1e5):
-    there the closed forms are tested against exact references (below)."""
+    """The closed forms (the exact rational polynomials, rounded once) and the quadrature (Gauss
+    rules: exact for these polynomial integrands, but summed in floating point) agree where the
+    closed forms are used and the quadrature is accurate (0.05 <= lambda <= 4, 0.02 <= u <= 0.98:
+    on each of the three expansions and at their joins), relative to the scale of the Maxwellian
+    block, to the quadrature's rounding: within ``_QUAD_TOL`` = 2e-11.  Which side is off is
+    decided by the exact values (the generator's derivation at ``_TRANSPORT_EXACT_POINTS``, near
+    the sample points where the two differ most): the closed forms are within 9.2e-14 of them
+    (tested to ``_CF_EXACT_TOL`` = 3e-13), the quadrature loses up to 1.9e-12 at the sample and
+    8.7e-12 at u = 0.98, lambda = 0.05 (more as u -> 1 and lambda -> 0; how much depends on the
+    order of its sums, i.e. on the machine: numba compiles for the host CPU and OpenBLAS picks
+    its kernel at run time, which moves it by up to 1e-12, so that a tolerance of 1e-12 passes
+    on some machines and fails on others).  About 3/2 alone (the old storage) the closed forms fail
+    both: by up to 4e-10 of the quadrature at lambda = 0.05 (4.8e-10 ... 1.9e-9 of the exact
+    values there; 0.4e-12 ... 4.4e-12 at lambda = 0.5, the old window, depending on the
+    machine).  Below lambda = 0.05 and above 4 the quadrature loses digits itself (1.7e-9 of the
+    block at lambda = 6e-3, 1e-8 at 1e5): there the closed forms are tested against exact
+    references (below)."""
     rng = np.random.default_rng(7)
     N, M = CF.N_CF, CF.M_CF
     C, D, L, R = CF.dense_table(d, N, M)
@@ -295,17 +432,39 @@ def test_closed_forms_equal_quadrature(d):
         CF.eval_transport_dense(C, D, L, R, N, M, u, lam, cf, mon)
         for f in range(4):
             scale = np.max(np.abs(quad[f, 0]))
-            assert np.max(np.abs(cf[f] - quad[f])) <= 1e-12 * scale, (u, lam, f)
+            assert np.max(np.abs(cf[f] - quad[f])) <= _QUAD_TOL * scale, (u, lam, f)
     idx, co = CF.TABLES[(d, "SS")]
     K = CF.K_S
-    for _ in range(10):
+    for _ in range(10):     # SS about 3/2 (its old window; every centre: test_ss_closed_forms_equal_quadrature)
         u = rng.uniform(0.02, 0.98)
-        lam = rng.uniform(CF.LAM_MIN, CF.LAM_MAX)
+        lam = rng.uniform(0.5, CF.LAM_MAX)
         a = np.zeros((K + 1, K + 1, K + 1))
         b = np.zeros_like(a)
         pair_scalar_family(float(d), K, K, K, u, lam, a)
         CF.eval_scalar_family(idx, co, K, K, K, u, lam, b)
         assert np.max(np.abs(a - b)) <= 1e-11 * np.max(np.abs(a))
+    # the exact values: the closed forms to 3e-13 of the block, the quadrature to its rounding
+    pytest.importorskip("flint")
+    _check_point_derivation(d)
+    for abc, lam in _TRANSPORT_EXACT_POINTS:
+        u, E = _transport_exact_array(d, abc, lam)
+        quad = np.zeros((4, M + 1, N, N))
+        pair_transport_families(float(d), N, M, u, lam, quad[0], quad[1], quad[2], quad[3])
+        cf = np.zeros((4, M + 1, N, N))
+        CF.eval_transport_dense(C, D, L, R, N, M, u, lam, cf, mon)
+        old = np.zeros((4, M + 1, N, N))     # the expansion about 3/2 alone
+        for fi, f in enumerate(("VL", "VM", "TL", "TM")):
+            CF.eval_family_at(CF.TABLES[(d, f)][0], CF.TRANSPORT_COEFS[(d, f)][2], M + 1, N, N, u, lam,
+                              CF.TRANSPORT_CENTRES[2], old[fi])
+        old[1] *= np.sqrt(u * (1 - u))
+        err_old = 0.0
+        for f in range(4):
+            scale = np.max(np.abs(E[f, 0]))
+            assert np.max(np.abs(cf[f] - E[f])) <= _CF_EXACT_TOL * scale, (u, lam, f)
+            assert np.max(np.abs(quad[f] - E[f])) <= _QUAD_TOL * scale, (u, lam, f)
+            err_old = max(err_old, np.max(np.abs(old[f] - E[f])) / scale)
+        if lam < CF.LAM_SPLIT_LO:       # the old storage fails by far (4.8e-10 ... 1.9e-9 here)
+            assert err_old > 100 * _CF_EXACT_TOL, (u, lam)
 
 
 #: (u, w = u lambda) as exact rationals: lambda = 15 ... 1.9e5 (every pair with lambda > 4 has
@@ -447,7 +606,276 @@ def test_benchmark_domain_avoids_the_quadrature():
         lam_all.append(lam)
         assert all(CF.use_closed_forms(x, y) for x, y in zip(u, lam))
     lam_all = np.concatenate(lam_all)
-    assert np.mean(lam_all < CF.LAM_MIN) > 0.2          # the region the old window sent to the quadrature
+    assert np.mean(lam_all < 0.5) > 0.2          # the region the old windows (transport, SS) sent to the quadrature
+
+
+# ------------------------------------------------------ the HCS family SS about three centres
+@functools.lru_cache(maxsize=None)
+def _ss_exact(d):
+    """The exact rational polynomials SS[k, m, n] (k, m, n <= K_S) of the generator as
+    python-flint polynomials in (u, lam), with their partial derivatives."""
+    import flint
+
+    from derive import sonine_closed_forms as G
+
+    ex = G.scalar_family(d, CF.K_S)
+    ctx = flint.fmpq_mpoly_ctx.get(("u", "l"), "lex")
+    u, l = ctx.gens()
+    out = {}
+    for key in np.ndindex((CF.K_S + 1,) * 3):
+        p = dict(ex.get(("SS",) + key, {}))
+        D = p.pop("D", 0)
+        P = ctx.from_dict({(0, 0): 0})
+        for (r, t), c in p.items():
+            P += flint.fmpq(c.numerator, c.denominator) * u**r * (1 - u)**(D - r) * l**t
+        out[key] = (P, P.derivative(0), P.derivative(1))
+    return out
+
+
+def _ss_exact_at(d, u, lam, which=0):
+    """The exact SS (``which`` = 0), dSS/du (1) or dSS/dlam (2) at the double-precision point
+    (u, lam), evaluated exactly (rationals) and rounded once."""
+    import flint
+    from fractions import Fraction as Fr
+
+    U, L = (flint.fmpq(*Fr(x).as_integer_ratio()) for x in (u, lam))
+    E = np.zeros((CF.K_S + 1,) * 3)
+    for key, polys in _ss_exact(d).items():
+        v = polys[which](U, L)
+        E[key] = float(Fr(int(v.p), int(v.q))) / (2 * math.sqrt(math.pi))
+    return E
+
+
+def _ss_exact_complex(d, u, lam):
+    """The exact polynomial at a complex point, in 300-bit ball arithmetic (python-flint acb)."""
+    import flint
+    from fractions import Fraction as Fr
+
+    def q(x):
+        return flint.arb(flint.fmpq(*Fr(x).as_integer_ratio()))
+
+    old = flint.ctx.prec
+    flint.ctx.prec = 300
+    try:
+        U, L = flint.acb(q(u.real), q(u.imag)), flint.acb(q(lam.real), q(lam.imag))
+        scale = 1 / (2 * flint.arb.pi().sqrt())
+        E = np.zeros((CF.K_S + 1,) * 3, dtype=complex)
+        for key, (P, _, _) in _ss_exact(d).items():
+            s = flint.acb(0)
+            for (a, b), c in zip(P.monoms(), P.coeffs()):
+                s += flint.acb(flint.arb(c)) * U**a * L**b
+            s *= scale
+            E[key] = complex(float(s.real.mid()), float(s.imag.mid()))
+    finally:
+        flint.ctx.prec = old
+    return E
+
+
+def _block_error(F, E):
+    """max over the test orders k >= 1 of max|F[k] - E[k]| / max|E[k]| (SS[0] = 0: L_0 = 1)."""
+    return max(np.max(np.abs(F[k] - E[k])) / np.max(np.abs(E[k])) for k in range(1, E.shape[0]))
+
+
+def _ss_points():
+    """Physical pairs (u lambda <= 2) on each expansion of SS and at its joins: lambda from
+    1e-6 to 1e6, u near 0 and 1.  Not the corner u -> 1, lambda -> 2 (closed_forms.LAM_TOP)."""
+    pts = []
+    for lam in (1e-6, 1e-4, 1e-3, 0.01, 0.1, np.nextafter(CF.LAM_SPLIT_LO, 0), CF.LAM_SPLIT_LO, 0.5,
+                np.nextafter(CF.LAM_SPLIT_HI, 0), CF.LAM_SPLIT_HI, 1.5, 1.9):
+        pts += [(u, lam) for u in (1e-4, 0.3, 0.7, 0.9999)]
+    for lam in (2.5, CF.LAM_MAX, 10.0, 300.0, 2e4, CF.LAM_TOP):
+        pts += [(w / lam, lam) for w in (0.05, 0.9, 1.3, 1.99) if w / lam < 1]
+    return pts
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_ss_closed_forms_against_exact_polynomials(d):
+    """The HCS family as the solver evaluates it (``hcs._families``: closed forms about the
+    centre of lambda for every physical pair up to lambda = 1e6) against the exact rational
+    polynomials of the generator evaluated exactly at the same point, relative to the block
+    SS[k] of each test order k: measured <= 9e-16 from lambda = 1e-6 to 1e6 (about 3/2 alone
+    1e-10 at lambda = 1e-4; the quadrature up to 2e-8 at lambda = 1e-4 ... 1e-3, 2e-12 at
+    lambda = 1 ... 10, docs/theory.md section 13)."""
+    pytest.importorskip("flint")
+    from granmix.theory.sonine.hcs import _families
+
+    K = CF.K_S - 1
+    for u, lam in _ss_points():
+        assert CF.use_closed_forms(u, lam)
+        E = _ss_exact_at(d, u, lam)
+        F = np.full_like(E, np.nan)
+        _families(float(d), K, u, lam, F)
+        assert _block_error(F, E) <= 4e-15, (u, lam)
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_ss_closed_forms_complex_against_exact_polynomials(d):
+    """Complex arguments (the complex-step Jacobian of the HCS): the closed forms about the
+    centre of Re lambda give the imaginary parts of the relative steps in u and in lambda as the
+    exact logarithmic derivatives u dSS/du, lambda dSS/dlambda (relative to the largest of the
+    blocks SS[k], u dSS[k]/du, lambda dSS[k]/dlambda: a derivative block alone can vanish, e.g.
+    d/dlambda at u -> 1, lambda = 1; measured <= 1.1e-14), the real part as the real evaluation,
+    and at a complex point with a finite imaginary part the exact complex value."""
+    pytest.importorskip("flint")
+    from granmix.theory.sonine.hcs import _families
+
+    K = CF.K_S - 1
+    h = 1e-30
+    shape = (CF.K_S + 1,) * 3
+    for u, lam in _ss_points()[::2]:
+        F = np.zeros(shape)
+        _families(float(d), K, u, lam, F)
+        ders = (u * _ss_exact_at(d, u, lam, 1), lam * _ss_exact_at(d, u, lam, 2))
+        scale = [max(np.max(np.abs(A[k])) for A in (F,) + ders) for k in range(K + 2)]
+        for dE, (su, sl) in zip(ders, ((h * u, 0.0), (0.0, h * lam))):
+            Fc = np.full(shape, np.nan, dtype=complex)
+            _families(float(d), K, complex(u, su), complex(lam, sl), Fc)
+            err = max(np.max(np.abs(Fc.imag[k] / h - dE[k])) / scale[k] for k in range(1, K + 2))
+            assert err <= 3e-14, (u, lam, su, sl)
+            assert _block_error(Fc.real, F) <= 1e-15, (u, lam)
+        uc, lc = complex(u, 1e-3 * u), complex(lam, -2e-3 * lam)
+        Fc = np.full(shape, np.nan, dtype=complex)
+        _families(float(d), K, uc, lc, Fc)
+        assert _block_error(Fc, _ss_exact_complex(d, uc, lc)) <= 4e-15, (u, lam)
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_ss_closed_forms_equal_quadrature(d):
+    """The stored SS about the centre of lambda and the quadrature, two evaluations of the same
+    exact integrals, agree to rounding relative to each block where the quadrature is accurate
+    (0.05 <= lambda <= 1e6 on physical pairs, 0.02 <= u <= 0.98 or u lambda >= 0.05: the
+    quadrature loses 8e-13 of the block at lambda = 0.05, less above), real and complex (complex
+    step: derivatives); the solver's pair routine gives the same sums."""
+    from granmix.theory.sonine.hcs import _families
+
+    rng = np.random.default_rng(3)
+    K = CF.K_S
+    idx = CF.TABLES[(d, "SS")][0]
+    lams = np.concatenate([_lam_samples(rng, 6, lam_min=0.05), 10 ** rng.uniform(np.log10(4), 6, 8)])
+    h = 1e-30
+    for lam in lams:
+        u = rng.uniform(0.02, 0.98) if lam <= 2 else rng.uniform(0.05, 2.0) / lam
+        for z, dz in ((0.0, 0.0), (h * u, -h * lam)):     # dz: the step at fixed u lambda
+            uc, lc = (complex(u, z), complex(lam, dz)) if z else (u, lam)
+            dt = complex if z else float
+            q = np.zeros((K + 1,) * 3, dtype=dt)
+            c = np.zeros_like(q)
+            pair_scalar_family(float(d), K, K, K, uc, lc, q)
+            CF.eval_scalar_family_centred(idx, CF.SS_COEFS[d], K, K, K, uc, lc, c)
+            if z:
+                q, c = q.imag / h, c.imag / h
+            assert _block_error(c, q) <= 2e-12, (u, lam, z)
+            f = np.zeros((K,) * 3, dtype=dt)
+            _families(float(d), K - 2, uc, lc, f)
+            f = f.imag / h if z else f
+            np.testing.assert_array_equal(f, c[:K, :K, :K])  # the solver's pair routine: the same sum
+
+
+def test_ss_centres_are_one_polynomial():
+    """The three stored expansions of SS (about 0, 3/4, 3/2) are the same polynomial: where all
+    three are well conditioned they agree to rounding of each block; at small lambda the
+    expansion about 3/2 alone loses digits (why the other centres are stored)."""
+    K = CF.K_S
+    for d in (2, 3):
+        idx = CF.TABLES[(d, "SS")][0]
+        for u, lam, tol in ((0.3, 0.4, 1e-14), (0.7, 0.6, 1e-14), (0.5, 1e-4, None)):
+            vals = []
+            for ci, c in enumerate(CF.TRANSPORT_CENTRES):
+                v = np.zeros((K + 1,) * 3)
+                CF.eval_family_at(idx, CF.SS_COEFS[d][ci], K + 1, K + 1, K + 1, u, lam, c, v)
+                vals.append(v)
+            if tol is None:
+                assert 1e-12 < _block_error(vals[2], vals[0]) < 1e-9
+            else:
+                assert _block_error(vals[0], vals[1]) <= tol and _block_error(vals[2], vals[1]) <= tol
+
+
+def test_ss_window_choice():
+    """Which form the HCS pair routine takes: the closed forms about the centre of lambda for
+    every physical pair up to lambda = 1e6 (as the transport families), the quadrature for
+    unphysical pairs (u lambda > 2 at lambda > 4), beyond 1e6, and beyond the stored orders."""
+    from granmix.theory.sonine.hcs import _families
+
+    K = 2
+    d = 3
+    idx = CF.TABLES[(d, "SS")][0]
+    for u, lam, form in ((0.5, 1e-3, 0), (0.9, 0.2999, 0), (0.5, 0.3, 1), (0.5, 0.9, 1), (0.5, 1.0, 2),
+                         (0.5, 1.7, 2), (1e-3, 1500.0, 2), (2e-6, 9e5, 2), (0.9, 4.5, -1), (1e-8, 2e6, -1)):
+        f = np.zeros((K + 2,) * 3)
+        _families(float(d), K, u, lam, f)
+        q = np.zeros_like(f)
+        pair_scalar_family(float(d), K + 1, K + 1, K + 1, u, lam, q)
+        c = [np.zeros_like(f) for _ in CF.TRANSPORT_CENTRES]
+        for ci, lc in enumerate(CF.TRANSPORT_CENTRES):
+            CF.eval_family_at(idx, CF.SS_COEFS[d][ci], K + 2, K + 2, K + 2, u, lam, lc, c[ci])
+        used = [i for i, v in enumerate(c + [q]) if np.array_equal(f, v)]
+        assert used == [form if form >= 0 else 3], (u, lam, used)
+    # K + 1 > K_S: the quadrature (no closed forms of that order)
+    Kq = CF.K_S
+    f = np.zeros((Kq + 2,) * 3)
+    q = np.zeros_like(f)
+    _families(float(d), Kq, 0.5, 0.1, f)
+    pair_scalar_family(float(d), Kq + 1, Kq + 1, Kq + 1, 0.5, 0.1, q)
+    np.testing.assert_array_equal(f, q)
+
+
+def test_regeneration_check_covers_every_ss_centre(tmp_path, monkeypatch):
+    """The exact regeneration check (``check_subset``, run by
+    test_generated_closed_forms_are_current) compares SS about every centre: one changed
+    coefficient of SS about 0 or 3/4, or a missing centre, is reported."""
+    pytest.importorskip("flint")
+    from derive import sonine_closed_forms as G
+
+    with np.load(G.TARGET) as z:
+        data = {k: z[k] for k in z.files}
+    assert G.check_subset(2, 0, 2) == []
+    for i in (0, 1):
+        key = f"d3_SS_coef_c{i}"
+        o = int(data["d3_SS_index"][1, 0, 0, 0])
+        bad = dict(data)
+        bad[key] = data[key].copy()
+        bad[key][o] = np.nextafter(bad[key][o], np.inf)
+        path = tmp_path / f"bad{i}.npz"
+        np.savez(path, **bad)
+        monkeypatch.setattr(G, "TARGET", path)
+        assert "d=3 SS(1, 0, 0) " + f"coef_c{i}" in G.check_subset(2, 0, 2)
+        missing = {k: v for k, v in data.items() if k != key}
+        np.savez(path, **missing)
+        assert f"d=3 SS: coef_c{i} missing" in G.check_subset(2, 0, 2)
+
+
+def test_benchmark_domain_hcs_pairs_take_the_closed_forms():
+    """On the domain of benchmarks/bench_evaluate.py every cross pair of the HCS of order 2 (at its
+    temperatures) takes the SS closed forms (before: 35 % took the quadrature, outside
+    0.5 <= lambda <= 4), about each of the three centres."""
+    import granmix
+    from granmix.theory.parameters import mass_fractions
+    from granmix.theory.sonine.hcs import _families
+
+    rng = np.random.default_rng(1)
+    n = 300
+    mu = 10 ** rng.uniform(-3, 3, n)
+    om = 10 ** rng.uniform(-1, 1, n)
+    x1 = rng.uniform(1e-4, 1 - 1e-4, n)
+    a = rng.uniform(0.05, 1, (3, n))
+    r = granmix.evaluate(mu, om, x1, a[0], a[1], a[2], hcs_order=2)
+    ok = np.isfinite(r.gamma1.values)
+    g1, g2 = r.gamma1.values[ok], r.gamma2.values[ok]
+    mu12, mu21 = mass_fractions(mu[ok])
+    th1, th2 = 1 / (mu21 * g1), 1 / (mu12 * g2)
+    lam_all = []
+    for u, mji in ((th2 / (th1 + th2), mu21), (th1 / (th1 + th2), mu12)):
+        lam = mji * (1 + a[2][ok]) / u
+        lam_all.append(lam)
+        assert all(CF.use_closed_forms(x, y) for x, y in zip(u, lam))
+        for x, y in zip(u[:20], lam[:20]):      # the pair routine: not the quadrature
+            f, q = np.zeros((4, 4, 4)), np.zeros((4, 4, 4))
+            _families(3.0, 2, x, y, f)
+            pair_scalar_family(3.0, 3, 3, 3, x, y, q)
+            assert not np.array_equal(f, q)
+    lam_all = np.concatenate(lam_all)
+    assert np.mean((lam_all < 0.5) | (lam_all > 4)) > 0.2
+    assert {CF.centre_index(x) for x in lam_all} == {0, 1, 2}
 
 
 # ------------------------------------------------------------- physics of the matrices

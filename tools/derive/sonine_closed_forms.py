@@ -25,11 +25,12 @@ Each element is stored in Bernstein form in u (degree D) and monomials in lam,
 with beta times 1/(2 sqrt(pi)) rounded once to double precision (the monomial basis in u
 loses up to five digits at N = 5; the Bernstein basis is well conditioned on [0, 1]).
 
-The transport families are stored about each centre of TRANSPORT_CENTRES (0, 3/4 and
-LAM_C = 3/2: the same exact polynomial, re-expanded exactly before the one rounding).  Every
-element vanishes at lam = 0 (X' = X: no collision), so at small lam the value is O(lam) while
-the terms about 3/2 are O(1): about 3/2 the rounding costs up to 7e-9 of the Maxwellian block
-at lam = 0.01 (N = 6, M = 4), about 0 it stays below 1e-14 there.
+Every family (the transport families and SS) is stored about each centre of
+TRANSPORT_CENTRES (0, 3/4 and LAM_C = 3/2: the same exact polynomial, re-expanded exactly
+before the one rounding).  Every element vanishes at lam = 0 (X' = X: no collision), so at
+small lam the value is O(lam) while the terms about 3/2 are O(1): about 3/2 the rounding costs
+up to 7e-9 of the Maxwellian block at lam = 0.01 (N = 6, M = 4; SS, K_S = 5: 1.3e-12 of the
+block of a test order), about 0 it stays below 1e-14 there (SS: 1e-15).
 
 Run from the repository root (needs ``pip install python-flint``, a development tool):
 
@@ -63,8 +64,8 @@ K_S = 5
 DIMENSIONS = (2, 3)
 #: centre of the lam expansion (lam = 1 + alpha for like particles at equal temperature)
 LAM_C = Fr(3, 2)
-#: centres of the lam expansions of the transport families (VL, VM, TL, TM), increasing; the
-#: data keys of centre i are d{d}_{family}_coef_c{i} (LAM_C: also d{d}_{family}_coef)
+#: centres of the lam expansions of every family (VL, VM, TL, TM and SS), increasing; the
+#: data keys of centre i are d{d}_{family}_coef_c{i} (LAM_C: d{d}_{family}_coef)
 TRANSPORT_CENTRES = (Fr(0), Fr(3, 4), LAM_C)
 TARGET = Path(__file__).resolve().parents[2] / "src" / "granmix" / "theory" / "sonine" / "_closed_forms.npz"
 
@@ -321,8 +322,8 @@ def _pack_one(src: dict, shape: tuple, keys: list, centre: Fr):
 
 def pack(d: int, fams: dict, scal: dict) -> dict:
     """Flatten into arrays: per family an index (m|k, k|m, l|n) -> (offset, du, dl) and the
-    coefficients about LAM_C (``coef``) and, for the transport families, about each centre i
-    of TRANSPORT_CENTRES (``coef_c{i}``; the degrees, so the index, do not depend on the centre)."""
+    coefficients about LAM_C (``coef``) and about each other centre i of TRANSPORT_CENTRES
+    (``coef_c{i}``; the degrees, so the index, do not depend on the centre)."""
     arrays = {}
     for name, shape, keys in (
         [(f, (M_CF + 1, N_CF, N_CF), [(f, m, k, l) for m in range(M_CF + 1) for k in range(N_CF)
@@ -334,8 +335,6 @@ def pack(d: int, fams: dict, scal: dict) -> dict:
         index, coef = _pack_one(src, shape, keys, LAM_C)
         arrays[f"d{d}_{name}_index"] = index
         arrays[f"d{d}_{name}_coef"] = coef
-        if name == "SS":
-            continue
         for i, c in enumerate(TRANSPORT_CENTRES):
             if c == LAM_C:
                 continue
@@ -369,9 +368,9 @@ def _serialize(arrays: dict) -> bytes:
 
 def check_subset(N: int, M: int, K: int) -> list[str]:
     """Regenerate the elements with k, l < N, m <= M (SS: all orders <= K) and compare them,
-    coefficient by coefficient, with the stored file; returns the list of mismatches.  Each
-    element is computed independently of the table size, so this is an exact check of a
-    part of the table (fast enough for the test suite)."""
+    coefficient by coefficient, about every centre, with the stored file; returns the list of
+    mismatches.  Each element is computed independently of the table size, so this is an
+    exact check of a part of the table (fast enough for the test suite)."""
     global N_CF, M_CF, K_S
     saved = (N_CF, M_CF, K_S)
     N_CF, M_CF, K_S = N, M, K
@@ -384,8 +383,7 @@ def check_subset(N: int, M: int, K: int) -> list[str]:
         for d in DIMENSIONS:
             for f in FAMILIES + ("SS",):
                 ni, ci = new[f"d{d}_{f}_index"], cur[f"d{d}_{f}_index"]
-                coefs = ["coef"] + [f"coef_c{i}" for i, c in enumerate(TRANSPORT_CENTRES)
-                                    if c != LAM_C and f != "SS"]
+                coefs = ["coef"] + [f"coef_c{i}" for i, c in enumerate(TRANSPORT_CENTRES) if c != LAM_C]
                 for cname in coefs:
                     key_ = f"d{d}_{f}_{cname}"
                     if key_ not in cur.files:

@@ -11,10 +11,11 @@ polynomial in :math:`u = q^2` and :math:`\lambda`:
     \qquad(\text{``VM``: } F = pq\sum \beta_{ab}\dots,\ pq = \sqrt{u(1-u)}),
 
 the Bernstein form in :math:`u` (well conditioned on :math:`[0, 1]`) and powers of
-:math:`\lambda - \lambda_c`, :math:`\lambda_c = 3/2`.  The transport families (VL, VM, TL,
-TM) are stored about three centres, :math:`\lambda_c = 0, 3/4, 3/2` (the same exact
-polynomial re-expanded in exact arithmetic, then rounded once), used for
-:math:`\lambda < 0.3`, :math:`0.3 \le \lambda < 1` and :math:`\lambda \ge 1`.
+:math:`\lambda - \lambda_c`, :math:`\lambda_c = 3/2`.  Every family (the transport families
+VL, VM, TL, TM and the HCS family SS) is stored about three centres,
+:math:`\lambda_c = 0, 3/4, 3/2` (the same exact polynomial re-expanded in exact arithmetic,
+then rounded once), used for :math:`\lambda < 0.3`, :math:`0.3 \le \lambda < 1` and
+:math:`\lambda \ge 1`.
 
 Why three: every element vanishes at :math:`\lambda = 0` (:math:`\mathbf X' = \mathbf X`, no
 collision), so at small :math:`\lambda` the block is :math:`O(\lambda)` while the terms of the
@@ -34,6 +35,15 @@ loses more there (and everywhere at large :math:`\lambda`: 5e-12 of the block at
 :math:`\lambda = 30`, 1e-8 at :math:`10^5`, ``N = 6, M = 4``), so the closed forms are used
 for every physical pair with :math:`\lambda \le 10^6` (:func:`use_closed_forms`).
 
+The HCS family SS (orders ``<= K_S = 5``) follows the same rule (``hcs._families``): about the
+centre of :func:`centre_index` it is within 9e-16 of the block ``SS[k]`` of each test order
+(relative to the block's largest element) of the exact polynomial, on physical pairs from
+:math:`\lambda = 10^{-6}` to :math:`10^6`, ``d = 2, 3``; about 3/2 alone (as it was used
+before, for :math:`0.5 \le \lambda \le 4`) it loses 1.3e-12 at :math:`\lambda = 0.01` and
+1e-10 at :math:`10^{-4}`.  The quadrature is less accurate everywhere but at one corner
+(``LAM_TOP`` above): 2.5e-6 at :math:`\lambda = 10^{-6}`, 3e-9 at 1e-3, 4e-11 below 1,
+2e-12 up to 10, 3e-15 above.
+
 Within their range these are used instead of the quadrature (they are several times
 faster for the low orders that dominate practical use); both are exact and agree to
 rounding where the quadrature is accurate (``tests/sonine/test_sonine_integrals.py``).
@@ -47,10 +57,11 @@ from importlib import resources
 import numba
 import numpy as np
 
-__all__ = ["N_CF", "M_CF", "K_S", "LAM_C", "LAM_MIN", "LAM_MAX", "TRANSPORT_CENTRES", "LAM_SPLIT_LO",
-           "LAM_SPLIT_HI", "LAM_TOP", "W_MAX", "TABLES", "TRANSPORT_COEFS", "use_closed_forms", "centre_index",
-           "eval_family", "eval_family_at", "dense_table", "empty_table", "eval_transport_dense",
-           "eval_transport_dense2", "like_pair_table", "eval_like_dense", "eval_scalar_family"]
+__all__ = ["N_CF", "M_CF", "K_S", "LAM_C", "LAM_MAX", "TRANSPORT_CENTRES", "LAM_SPLIT_LO",
+           "LAM_SPLIT_HI", "LAM_TOP", "W_MAX", "TABLES", "TRANSPORT_COEFS", "SS_COEFS", "use_closed_forms",
+           "centre_index", "eval_family", "eval_family_at", "dense_table", "empty_table", "eval_transport_dense",
+           "eval_transport_dense2", "like_pair_table", "eval_like_dense", "eval_scalar_family",
+           "eval_scalar_family_centred"]
 
 
 def _load():
@@ -65,20 +76,25 @@ M_CF = int(_DATA["M_CF"])
 K_S = int(_DATA["K_S"])
 #: centre of the lambda expansion
 LAM_C = float(_DATA["LAM_C"])
-#: range of lambda in which the closed forms of the scalar (HCS) family ``SS``, stored about
-#: LAM_C only, are used (outside it they lose digits to cancellation; inside it they agree
-#: with the quadrature to < 1e-11 of it, tests/sonine/test_sonine_integrals.py)
-LAM_MIN = 0.5
+#: the closed forms are used for 0 < lambda <= LAM_MAX at any u (and beyond, see LAM_TOP)
 LAM_MAX = 4.0
-#: centres of the expansions of the transport families (0, 3/4, 3/2)
+#: centres of the expansions of the transport families and of SS (0, 3/4, 3/2)
 TRANSPORT_CENTRES = tuple(float(c) for c in _DATA["TRANSPORT_CENTRES"])
 _C0, _C1, _C2 = TRANSPORT_CENTRES
 assert _C2 == LAM_C
-#: centre i of the transport families is used for LAM_SPLIT[i-1] <= lam < LAM_SPLIT[i]
+#: centre i (of the transport families and of SS) is used for LAM_SPLIT[i-1] <= lam < LAM_SPLIT[i]
 LAM_SPLIT_LO = 0.3
 LAM_SPLIT_HI = 1.0
-#: the transport closed forms are used for 0 < lam <= LAM_MAX (any u), and for
-#: LAM_MAX < lam <= LAM_TOP if u lam <= W_MAX (every physical pair: u lam = mu_ji (1 + alpha_ij))
+#: the closed forms (transport and SS) are used for 0 < lam <= LAM_MAX (any u), and for
+#: LAM_MAX < lam <= LAM_TOP if u lam <= W_MAX (every physical pair: u lam = mu_ji (1 + alpha_ij)).
+#: SS (orders <= K_S = 5, about the centre of centre_index) against the exact polynomial on
+#: physical pairs, 1e-6 <= lam <= 1e6, d = 2, 3: <= 9e-16 of the block SS[k] of each test order
+#: k (the quadrature: 2.5e-6 at lam = 1e-6, 3e-9 at 1e-3, 3e-10 at 0.01 ... 0.1, 4e-11 at
+#: 0.1 ... 1, 2e-12 at 1 ... 10, 3e-15 above); the one place where the quadrature is closer is
+#: the energy-conserving corner u -> 1, lam -> 2 (an elastic collision with an infinitely heavy,
+#: cold partner), where every block vanishes like 1 - u and the closed forms keep an absolute
+#: error of 1.5e-16 of the block at u = 1/2 (1.3e-14 of the vanishing block at 1 - u = 1e-3,
+#: the quadrature 4e-15; 1.3e-11 against 1.4e-13 at 1 - u = 1e-6)
 LAM_TOP = 1.0e6
 W_MAX = 2.0 * (1.0 + 1e-12)
 #: {(d, family): (index, coef)} with index[..., 0:3] = (offset, d_u, d_lambda), about LAM_C
@@ -88,12 +104,17 @@ TABLES = {(d, f): (np.ascontiguousarray(_DATA[f"d{d}_{f}_index"]), np.ascontiguo
 TRANSPORT_COEFS = {(d, f): np.ascontiguousarray(np.stack([
     _DATA[f"d{d}_{f}_coef"] if c == LAM_C else _DATA[f"d{d}_{f}_coef_c{i}"] for i, c in enumerate(TRANSPORT_CENTRES)]))
     for d in (2, 3) for f in ("VL", "VM", "TL", "TM")}
+#: {d: coef[i]} of the scalar (HCS) family SS about TRANSPORT_CENTRES[i] (index of TABLES[(d, "SS")])
+SS_COEFS = {d: np.ascontiguousarray(np.stack([
+    _DATA[f"d{d}_SS_coef"] if c == LAM_C else _DATA[f"d{d}_SS_coef_c{i}"] for i, c in enumerate(TRANSPORT_CENTRES)]))
+    for d in (2, 3)}
 
 
 @numba.njit(cache=True, inline="always")
 def use_closed_forms(u, lam):
-    """True where the transport closed forms are used for a pair ``(u, lam)`` (else the
-    quadrature): ``0 < lam <= LAM_MAX``, or ``lam <= LAM_TOP`` and ``u lam <= W_MAX``."""
+    """True where the closed forms (transport families and SS) are used for a pair ``(u, lam)``
+    (else the quadrature): ``0 < lam <= LAM_MAX``, or ``lam <= LAM_TOP`` and ``u lam <= W_MAX``
+    (real ``u``, ``lam``: the real parts of a complex step)."""
     if not (lam > 0.0):
         return False
     if lam <= LAM_MAX:
@@ -356,5 +377,14 @@ def eval_like_dense(H, L, N, M, lam, fam, mon):
 
 @numba.njit(cache=True, error_model="numpy")
 def eval_scalar_family(index, coef, K, M1, M2, u, lam, SS):
-    """Closed-form counterpart of :func:`.integrals.pair_scalar_family`."""
+    """Closed-form counterpart of :func:`.integrals.pair_scalar_family`, about LAM_C."""
     eval_family(index, coef, K + 1, M1 + 1, M2 + 1, u, lam, SS)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def eval_scalar_family_centred(index, coefs, K, M1, M2, u, lam, SS):
+    """:func:`eval_scalar_family` about the centre :func:`centre_index` ``(lam.real)``
+    (``coefs = SS_COEFS[d]``, one row per centre); real or complex ``u``, ``lam``."""
+    ci = centre_index(lam.real)
+    c = _C0 if ci == 0 else (_C1 if ci == 1 else _C2)
+    eval_family_at(index, coefs[ci], K + 1, M1 + 1, M2 + 1, u, lam, c, SS)

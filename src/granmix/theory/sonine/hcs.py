@@ -69,7 +69,7 @@ import math
 import numba
 import numpy as np
 
-from .closed_forms import K_S, LAM_MAX, LAM_MIN, TABLES, eval_scalar_family
+from .closed_forms import K_S, SS_COEFS, TABLES, eval_scalar_family_centred, use_closed_forms
 from .basis import laguerre_all
 from .integrals import pair_scalar_family
 from .transport import _lu_solve
@@ -85,7 +85,8 @@ CLOSURES = {"linear": CLOSURE_LINEAR, "quadratic": CLOSURE_QUADRATIC, "full": CL
 #: highest supported HCS order (coefficients a_2 ... a_{K_MAX+1})
 K_MAX = K_S - 1
 
-SS_TABLES = (TABLES[(2, "SS")], TABLES[(3, "SS")])
+#: (index, coef[centre]) of SS for d = 2, 3 (closed_forms.SS_COEFS: about each TRANSPORT_CENTRES)
+SS_TABLES = ((TABLES[(2, "SS")][0], SS_COEFS[2]), (TABLES[(3, "SS")][0], SS_COEFS[3]))
 
 #: fields of the first output array of :func:`solve_hcs_order` (the a's are separate)
 HCS_OUTPUTS = ("gamma", "gamma1", "gamma2", "zeta", "dzeta", "dgamma", "dgamma1", "dgamma2",
@@ -94,10 +95,13 @@ HCS_OUTPUTS = ("gamma", "gamma1", "gamma2", "zeta", "dzeta", "dgamma", "dgamma1"
 
 @numba.njit(cache=True, error_model="numpy")
 def _families(d, K, u, lam, out):
-    """SS[k, m, n] (k, m, n <= K + 1) of one pair into ``out``."""
+    """SS[k, m, n] (k, m, n <= K + 1) of one pair into ``out``: the closed forms about the
+    centre of ``lam`` where :func:`.closed_forms.use_closed_forms` (every physical pair up to
+    lam = 1e6; measured there against the exact polynomials, closed_forms.LAM_TOP), else
+    the quadrature.  Real or complex ``u``, ``lam`` (the choice by their real parts)."""
     idx, co = SS_TABLES[1] if d == 3.0 else SS_TABLES[0]
-    if K + 1 <= K_S and LAM_MIN <= lam.real <= LAM_MAX:
-        eval_scalar_family(idx, co, K + 1, K + 1, K + 1, u, lam, out)
+    if K + 1 <= K_S and use_closed_forms(u.real, lam.real):
+        eval_scalar_family_centred(idx, co, K + 1, K + 1, K + 1, u, lam, out)
     else:
         pair_scalar_family(d, K + 1, K + 1, K + 1, u, lam, out)
 
