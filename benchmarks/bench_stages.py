@@ -4,9 +4,12 @@ Each row is a compiled loop (the kernel's numba options) over the same random st
 that runs the chain of ``granmix.kernel._point_gmd06`` up to that stage and accumulates one of
 its results (so that nothing is optimised away); the increment of a row over the previous one
 is the cost of its stage in the chain (stages overlap little: the chain is a dependent
-sequence).  Points as in ``bench_evaluate.py`` (mu in [1e-3, 1e3], omega in [0.1, 10]
-log-uniform, x1 in [1e-4, 1-1e-4], alpha_ij in [0.05, 1]) or, with ``--mild``, mu in
-[0.1, 10], omega in [0.5, 2], x1 in [0.05, 0.95], alpha_ij in [0.5, 1].  Best of ``--repeat``.
+sequence).  The chain rows compute the temperature ratio point by point; the last row is the
+batch loop of ``evaluate`` (``kernel.evaluate_batch_gmd06``), which computes the Maxwellian
+roots of 32 points at once in vector instructions, writing the 41 outputs.  Points as in
+``bench_evaluate.py`` (mu in [1e-3, 1e3], omega in [0.1, 10] log-uniform, x1 in [1e-4,
+1-1e-4], alpha_ij in [0.05, 1]) or, with ``--mild``, mu in [0.1, 10], omega in [0.5, 2], x1
+in [0.05, 0.95], alpha_ij in [0.5, 1].  Best of ``--repeat``.
 
     python benchmarks/bench_stages.py [--points 200000] [--repeat 7] [--mild] [--dimension 3]
 
@@ -109,6 +112,22 @@ def main():
             row.append(f"{us:5.3f}/{us - prev[j]:+.3f}")
             prev[j] = us
         print(f"{label:82s} {row[0]:>12s} {row[1]:>12s}")
+    # the batch loop of evaluate: the same chain with the Maxwellian roots of 32 points at once
+    n = args.points
+    valid = np.ones(n, dtype=bool)
+    out = np.empty((n, len(K.OUTPUTS)))
+    status = np.empty(n, dtype=np.int64)
+    row = []
+    for hcs_order in (0, 1):
+        K.evaluate_batch_gmd06(small, valid[:10], d, hcs_order, False, out[:10], status[:10])
+        best = np.inf
+        for _ in range(args.repeat):
+            t0 = time.perf_counter()
+            K.evaluate_batch_gmd06(cols, valid, d, hcs_order, False, out, status)
+            best = min(best, time.perf_counter() - t0)
+        row.append(f"{best / n * 1e6:5.3f}")
+    print(f"{'batch loop of evaluate (kernel.evaluate_batch_gmd06: Maxwellian roots in blocks of 32)':82s} "
+          f"{row[0]:>12s} {row[1]:>12s}")
 
 
 if __name__ == "__main__":

@@ -197,7 +197,7 @@ def test_maxwellian_root_start_is_exact_for_elastic_like_collisions(d):
         mu, om = 10 ** rng.uniform(-3, 3), 10 ** rng.uniform(-1, 1)
         x1, a12 = rng.uniform(1e-4, 1 - 1e-4), rng.uniform(0.05, 0.999)
         m = mixture(mu, om, x1, 1.0, 1.0, a12, d)
-        g, ok = _maxwellian_root(m, 0.0)
+        g, ok = _maxwellian_root(m, float(d), 0.0)
         assert ok
         r = ev(mu, om, x1, 1.0, 1.0, a12, dimension=d)
         assert abs(g / float(r["gamma"]) - 1) < 1e-12
@@ -219,12 +219,58 @@ def test_maxwellian_root_agrees_with_newton_and_brent(d):
     for _ in range(300):
         mu, om, x1, a11, a22, a12 = benchmark_domain.draw(rng)
         m = mixture(mu, om, x1, a11, a22, a12, d)
-        g, ok = _maxwellian_root(m, _ROOT_STEPTOL)
+        g, ok = _maxwellian_root(m, float(d), _ROOT_STEPTOL)
         g_newton, ok_newton = _solve_gamma(1.0, m, d, False, _ROOT_STEPTOL, False)
         s_brent, ok_brent = _solve_log_gamma(0.0, 0.25, m, d, False)
         assert ok and ok_newton and ok_brent
         assert abs(g / g_newton - 1) < 1e-13
         assert abs(g / math.exp(s_brent) - 1) < 1e-13
+
+
+@pytest.mark.parametrize("d", [2, 3])
+@pytest.mark.parametrize("steptol", [1e-8, 0.1])
+def test_maxwellian_root_block_equals_the_one_point_iteration(d, steptol):
+    """The batch kernel computes the Maxwellian roots of a block of points at once, in vector
+    instructions (maxwellian_root_block).  Every point must get the root of the one-point
+    iteration (_maxwellian_root, the same iteration and found flag; the roots equal to
+    rounding, 1e-14: the two are compiled separately, and which bits the shared formula
+    functions give depends on what the process compiled before them, docs/performance.md;
+    up to 3 ulp seen), and the
+    same bits whatever its neighbours, its place in the block and the size of the block
+    (blocks cut at several offsets, short blocks); invalid points are skipped (NaN, not
+    found); states that stop early (elastic like collisions) or need the fallback (the
+    extreme state of the test below, d = 3) are mixed in."""
+    from granmix.theory.kernel import ROOT_BLOCK, ROOT_LANE_ROWS, _maxwellian_root, maxwellian_root_block
+
+    rng = np.random.default_rng(23)
+    n = 3 * ROOT_BLOCK + 5
+    cols = [np.asarray(c, dtype=float) for c in benchmark_domain.draw(rng, n)]
+    cols[3][7] = cols[4][7] = 1.0                                      # S = 0: exact start
+    for k, v in enumerate((4.78615213e-07, 1.28517848e-02, 4.74102861e-01, 9.40843239e-01, 5.81936651e-02,
+                           9.99802435e-01)):
+        cols[k][40] = v                                                # Newton on the self part fails (d = 3)
+    valid = np.ones(n, dtype=bool)
+    valid[[3, 64]] = False
+    columns = tuple(cols) + tuple(np.ones(n) for _ in range(4))
+    expected = [_maxwellian_root(mixture(*(c[i] for c in cols), d), float(d), steptol) for i in range(n)]
+    assert expected[7][1] and (d == 2 or steptol > 1e-8 or not expected[40][1])
+    lanes = np.empty((ROOT_LANE_ROWS, ROOT_BLOCK))
+    seen = {}
+    for offset in (0, 5, 17):
+        for start in range(-offset if offset else 0, n, ROOT_BLOCK):
+            a = max(start, 0)                                          # a short block at the start
+            maxwellian_root_block(columns, valid, a, min(n, start + ROOT_BLOCK), float(d), steptol, lanes)
+            for j in range(min(n, start + ROOT_BLOCK) - a):
+                i = a + j
+                g, ok = lanes[12, j], lanes[13, j] != 0.0
+                if not valid[i]:
+                    assert np.isnan(g) and not ok
+                    continue
+                assert ok == expected[i][1], i
+                if ok:
+                    assert abs(g / expected[i][0] - 1) <= 1e-14, (i, g, expected[i][0])  # a few ulp seen
+                seen.setdefault(i, np.float64(g).tobytes())
+                assert np.float64(g).tobytes() == seen[i], i               # the same bits in every block
 
 
 def test_maxwellian_root_fallback_far_outside_the_benchmark_domain():
@@ -241,7 +287,7 @@ def test_maxwellian_root_fallback_far_outside_the_benchmark_domain():
 
     state = (4.78615213e-07, 1.28517848e-02, 4.74102861e-01, 9.40843239e-01, 5.81936651e-02, 9.99802435e-01)
     m = mixture(*state, 3)
-    assert not _maxwellian_root(m, 1e-8)[1]          # the fallback is what is tested here
+    assert not _maxwellian_root(m, 3.0, 1e-8)[1]          # the fallback is what is tested here
     r = ev(*state)
     assert int(r["status"]) & granmix.status.GAMMA_UNSOLVED == 0
     s, ok = _solve_log_gamma(0.0, 0.25, m, 3, False)

@@ -110,6 +110,28 @@ def test_point_equals_evaluate(opts):
             np.testing.assert_allclose(p[k], float(r[k][i]), rtol=rtol, atol=0, equal_nan=True, err_msg=k)
 
 
+@pytest.mark.parametrize("opts", [{}, dict(cumulants=False), dict(dimension=2, cumulants=False),
+                                  dict(equipartition=True)])
+def test_a_point_has_the_same_bits_anywhere_in_a_batch(opts):
+    """The batch loop computes the Maxwellian roots of 32 points at once in vector
+    instructions: a point's outputs must not depend on its neighbours or on its place in the
+    batch (the same points shifted by 13, so that every block holds other points), and
+    granmix.point (a batch of one point) must agree."""
+    pts = random_points(70, seed=4)
+    r = granmix.evaluate(**pts, threads=1, **opts)
+    shifted = {k: np.concatenate([random_points(13, seed=9)[k], v]) for k, v in pts.items()}
+    r2 = granmix.evaluate(**shifted, threads=1, **opts).isel(point=slice(13, None))
+    for name in granmix.OUTPUT_NAMES:
+        assert np.array_equal(bits(r[name].values), bits(r2[name].values)), name
+    for i in range(0, 70, 3):
+        p = granmix.point(*(pts[k][i] for k in ("mass_ratio", "size_ratio", "x1", "alpha11", "alpha22", "alpha12")),
+                          **opts)
+        assert p["status"] == int(r["status"][i])
+        for k in kernel.OUTPUTS:   # as test_point_equals_evaluate
+            rtol = 1e-11 if k == "k_par_c" else 1e-13
+            np.testing.assert_allclose(p[k], float(r[k][i]), rtol=rtol, atol=0, equal_nan=True, err_msg=k)
+
+
 BAD = [dict(alpha=1.5), dict(x1=0.0), dict(mass_ratio="heavy"), dict(alpha11=True, alpha22=0.9, alpha12=0.9),
        dict(size_ratio=float("nan")), dict(T=-1.0), dict(alpha11=0.9, alpha22=0.0, alpha12=0.9)]
 

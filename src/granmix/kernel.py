@@ -34,15 +34,16 @@ from . import status as st
 from .analyses.kernel import Analyses, analyses_stage
 from .inputs import INPUT_NAMES, Units
 from ._jit import stage
-from .theory.kernel import (dimensional_stage, gmd06_hcs_stage, gmd06_transport, hcs_flags, hcs_stage,
-                            reduced_stage, transport_stage, uses_gmd06_closed_forms)
+from .theory.kernel import (ROOT_BLOCK, ROOT_LANE_ROWS, _maxwellian_root, dimensional_stage,
+                            gmd06_hcs_from_root, gmd06_transport, hcs_flags, hcs_stage, maxwellian_root_block,
+                            maxwellian_root_steptol, reduced_stage, transport_stage, uses_gmd06_closed_forms)
 from .theory.parameters import mixture
 from .theory.records import Dimensional, HCSState, Reduced, Transport
 
 __all__ = ["INPUTS", "OUTPUTS", "OUTPUT_TABLE", "OUTPUT_META", "evaluate_batch", "evaluate_batch_gmd06",
            "run_batch", "resolve_threads", "solver_arrays", "stages",
            "THREADS_ENV", "available_cores", "chunk_bounds",
-           "POINT_OUTPUTS", "point_function", "point_gmd06", "point_general"]
+           "POINT_OUTPUTS", "point_function", "point_gmd06", "point_gmd06_direct", "point_general"]
 
 INPUTS = INPUT_NAMES
 """Input columns of the kernel, in order."""
@@ -183,8 +184,19 @@ def _point_gmd06(inp, d, hcs_order, equip, out):
     without the Sonine solver, compiled separately so that the default path does not pay for
     compiling the general solver."""
     m = mixture(inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], d)
+    g0, ok0 = 1.0, True  # not used at equipartition or elastic
+    if not (equip or (m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0)):
+        g0, ok0 = _maxwellian_root(m, d, maxwellian_root_steptol(hcs_order))
+    return _point_gmd06_from_root(inp, d, hcs_order, equip, g0, ok0, out)
+
+
+@numba.njit(**_JIT)
+def _point_gmd06_from_root(inp, d, hcs_order, equip, g0, ok0, out):
+    """:func:`_point_gmd06` with the Maxwellian root ``(g0, ok0)`` already computed
+    (:func:`~granmix.theory.kernel.gmd06_hcs_from_root`)."""
+    m = mixture(inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], d)
     u = Units(inp[6], inp[7], inp[8], inp[9])
-    h, status = gmd06_hcs_stage(m, d, hcs_order, equip)
+    h, status = gmd06_hcs_from_root(m, d, hcs_order, equip, g0, ok0)
     if status & st.GAMMA_UNSOLVED:
         return _unsolved(out, status)
     status |= hcs_flags(h, d, hcs_order)
@@ -236,17 +248,32 @@ def evaluate_batch(columns, valid, d, sonine, hcs_order, closure, equip, cf, ws,
 
 @numba.njit(**_JIT_BATCH)
 def evaluate_batch_gmd06(columns, valid, d, hcs_order, equip, out, status):
-    """:func:`evaluate_batch` for the GMD06 scheme with GMD06's HCS (``hcs_order`` 0 or 1)."""
+    """:func:`evaluate_batch` for the GMD06 scheme with GMD06's HCS (``hcs_order`` 0 or 1).
+
+    The points go in blocks of ``ROOT_BLOCK``: the Maxwellian roots of a block first, all at
+    once in vector instructions (:func:`~granmix.theory.kernel.maxwellian_root_block`, the
+    same bits for a point wherever it is in the batch), then the rest of the chain point by
+    point.  :func:`point_gmd06` runs this loop for a batch of one point."""
+    n = valid.shape[0]
     inp = np.empty(10)
-    for i in range(valid.shape[0]):
-        if not valid[i]:
-            for k in range(_N_OUT):
-                out[i, k] = math.nan
-            status[i] = st.INVALID_INPUT
-            continue
-        for k in range(10):
-            inp[k] = columns[k][i]
-        status[i] = _point_gmd06(inp, d, hcs_order, equip, out[i])
+    lanes = np.empty((ROOT_LANE_ROWS, min(n, ROOT_BLOCK)))
+    steptol = maxwellian_root_steptol(hcs_order)
+    for start in range(0, n, ROOT_BLOCK):
+        stop = min(n, start + ROOT_BLOCK)
+        if not equip:
+            maxwellian_root_block(columns, valid, start, stop, d, steptol, lanes)
+        for i in range(start, stop):
+            if not valid[i]:
+                for k in range(_N_OUT):
+                    out[i, k] = math.nan
+                status[i] = st.INVALID_INPUT
+                continue
+            for k in range(10):
+                inp[k] = columns[k][i]
+            g0, ok0 = 1.0, True  # not used at equipartition
+            if not equip:
+                g0, ok0 = lanes[12, i - start], lanes[13, i - start] != 0.0
+            status[i] = _point_gmd06_from_root(inp, d, hcs_order, equip, g0, ok0, out[i])
 
 
 THREADS_ENV = "GRANMIX_NUM_THREADS"
@@ -462,7 +489,28 @@ def _invalid_point(out):
 def point_gmd06(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T, d, hcs_order, equip):
     """One state point of the GMD06 scheme with GMD06's HCS from scalars: a new array in the
     order of :data:`POINT_OUTPUTS` (``[status, outputs...]``).  Invalid inputs give NaN outputs
-    and status ``invalid_input`` (never an exception)."""
+    and status ``invalid_input`` (never an exception).  It runs :func:`evaluate_batch_gmd06` on
+    a batch of one point: the code of a batch, so it equals a batch bit for bit where both run
+    the same compiled loop (:func:`granmix.point`); :func:`point_gmd06_direct` is the faster
+    call for compiled callers."""
+    inp = _point_inputs(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T)
+    columns = (inp[0:1], inp[1:2], inp[2:3], inp[3:4], inp[4:5], inp[5:6], inp[6:7], inp[7:8], inp[8:9], inp[9:10])
+    valid = np.empty(1, np.bool_)
+    valid[0] = _inputs_valid(inp)
+    out = np.empty((1, _N_OUT))
+    status = np.empty(1, np.int64)
+    evaluate_batch_gmd06(columns, valid, d, hcs_order, equip, out, status)
+    return _point_result(status[0], out[0])
+
+
+@numba.njit(**_JIT_BATCH)
+def point_gmd06_direct(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T, d, hcs_order,
+                       equip):
+    """:func:`point_gmd06` by the chain of one point (:func:`_point_gmd06`) instead of a batch of
+    one: about 0.2 µs less per call from compiled code (:func:`point_function`), equal to a
+    batch to rounding (the same stages compiled into another function; fast-math code may
+    round differently in the last bits, which outputs that are small differences of large
+    terms amplify)."""
     inp = _point_inputs(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T)
     out = np.empty(_N_OUT)
     if _inputs_valid(inp):
@@ -514,6 +562,13 @@ def point_function(model=None, **options):
     and raises :class:`NotImplementedError` here (:func:`granmix.point` and
     :func:`granmix.evaluate` serve every approximation).
 
+    The function evaluates the chain of one point (:func:`point_gmd06_direct`), which agrees
+    with :func:`granmix.evaluate` and :func:`granmix.point` (which run the batch loop) to
+    rounding: the batch loop computes the Maxwellian temperature ratios of 32 points at once
+    and the chain is compiled into another function, whose fast-math code may round
+    differently in the last bits; outputs that are small differences of large terms (``R``,
+    ``Q``, ``kappa_T`` near a sign change) amplify that.
+
     Examples
     --------
     >>> import numba
@@ -542,8 +597,8 @@ def point_function(model=None, **options):
 
         @numba.njit(**dict(_JIT_BATCH, cache=False))  # a closure over the model; its callee is cached
         def f(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T):
-            return point_gmd06(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T, d,
-                               hcs_order, equip)
+            return point_gmd06_direct(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, m2, sigma2, n, T, d,
+                                      hcs_order, equip)
 
         f.__doc__ = (f"Compiled point function of {approx.name}: 10 floats (granmix.kernel.INPUTS) -> "
                      "array in the order of granmix.kernel.POINT_OUTPUTS (status, outputs).")

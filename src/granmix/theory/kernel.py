@@ -46,7 +46,7 @@ from .._dual import Dual
 from .._jit import jitable, stage
 from .collision import collision_frequencies
 from .hcs import hcs_balance, maxwellian_condition_coefficients, temperature_ratio_condition
-from .parameters import with_x1
+from .parameters import mixture, with_x1
 from .sonine.hcs import NEGATIVE_FRACTION_TOL, SONINE_COEFFICIENT_MAX, negative_fraction, solve_hcs_order
 from .sonine.transport import SCHEME_GMD06, SCHEME_ORDER, TRANSPORT_OUTPUTS, solve_transport
 from .records import (
@@ -298,8 +298,43 @@ _QUADRATIC_MAXIT = 12  # iterations of _maxwellian_root before the safeguarded N
                        # 1e-8: 10 at most on 4x10^5 benchmark points, 4.1 (d = 2) and 4.3 (d = 3) on average)
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
-def _maxwellian_root(m, steptol):
+@stage
+def _root_lane(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, d):
+    r"""The coefficients of one point for :func:`_root_iteration`:
+    ``(s1, s2, a0, b0, c0, mu21, mu12, k)`` (:func:`maxwellian_condition_coefficients`,
+    :math:`k = \sqrt2/[4(1+\alpha_{12})]`), from the inputs of the point."""
+    m = mixture(mass_ratio, size_ratio, x1, alpha11, alpha22, alpha12, d)
+    s1, s2, a0, b0, c0 = maxwellian_condition_coefficients(m)
+    return s1, s2, a0, b0, c0, m.mu21, m.mu12, 1.4142135623730951 / (4.0 * (1.0 + m.alpha12))
+
+
+@stage
+def _root_iteration(s1, s2, a0, b0, c0, mu21, mu12, k, steptol, bb, cc, g_prev, active, g, ok):
+    r"""One iteration of :func:`_maxwellian_root` from the state ``(bb, cc, g_prev, active, g, ok)``
+    (the quadratic's coefficients :math:`a_0 + S - S'g` and :math:`c_0 + S'`, the last iterate,
+    whether the iteration goes on, the root and whether it was found); returns the next state.
+
+    Branch-free (every quantity is computed, the state is kept by selection once ``active`` is
+    False), so that a block of points runs it in vector instructions and each point gets the
+    same result whatever its neighbours and its place in the block.
+    """
+    q = math.sqrt(bb * bb - 4.0 * cc * b0)
+    g_new = (q - bb) / (2.0 * cc) if bb <= 0.0 else -2.0 * b0 / (bb + q)
+    good = (cc > 0.0) & (0.0 < g_new) & (g_new < math.inf)
+    conv = abs(g_new - g_prev) <= steptol * g_new
+    found = active & good & conv
+    cont = active & good & (not conv)
+    y = math.sqrt(mu21 * g_new)
+    r2 = mu21 * g_new + mu12
+    kr = k / math.sqrt(r2)
+    sy = s1 * y - s2
+    slope = 0.5 * kr * mu21 * (s1 / y - sy / r2)
+    return ((a0 + kr * sy - slope * g_new) if cont else bb, (c0 + slope) if cont else cc,
+            g_new if cont else g_prev, cont, g_new if found else g, ok | found)
+
+
+@numba.njit(cache=True, error_model="numpy")  # IEEE arithmetic, as maxwellian_root_block
+def _maxwellian_root(m, d, steptol):
     r"""The root of the Maxwellian condition :math:`G(\gamma) = 0`
     (:func:`~granmix.theory.hcs.temperature_ratio_condition`) by Newton's method on its
     self-collision part only: ``(gamma, ok)``.
@@ -326,28 +361,103 @@ def _maxwellian_root(m, steptol):
     :math:`\gamma` (the error is then of the order of the square of that step);
     ``ok = False`` (the caller falls back to :func:`_solve_gamma`) when :math:`c_0 + S' \le 0`,
     an iterate is not finite and positive, or after ``_QUADRATIC_MAXIT`` iterations.
+
+    One iteration is :func:`_root_iteration`, written without branches so that the batch
+    kernel runs it for a block of points at once (:func:`maxwellian_root_block`, vector
+    instructions across the points); this is the same iteration for one point, from the
+    inputs in ``m`` (the coefficients are recomputed from them; ``d`` is the dimension), in
+    IEEE arithmetic as there.
     """
-    s1, s2, a0, b0, c0 = maxwellian_condition_coefficients(m)
-    k = 1.4142135623730951 / (4.0 * (1.0 + m.alpha12))
+    s1, s2, a0, b0, c0, mu21, mu12, k = _root_lane(m.mass_ratio, m.size_ratio, m.x1, m.alpha11, m.alpha22,
+                                                   m.alpha12, d)
     bb = a0
     cc = c0
-    g = 0.0
+    g_prev = 0.0
+    active = True
+    g = math.nan
+    ok = False
     for _ in range(_QUADRATIC_MAXIT + 1):
-        q = math.sqrt(bb * bb - 4.0 * cc * b0)
-        g_new = (q - bb) / (2.0 * cc) if bb <= 0.0 else -2.0 * b0 / (bb + q)
-        if not (cc > 0.0 and 0.0 < g_new < math.inf):
-            return math.nan, False
-        if abs(g_new - g) <= steptol * g_new:
-            return g_new, True
-        g = g_new
-        y = math.sqrt(m.mu21 * g)
-        r2 = m.mu21 * g + m.mu12
-        kr = k / math.sqrt(r2)
-        sy = s1 * y - s2
-        slope = 0.5 * kr * m.mu21 * (s1 / y - sy / r2)
-        cc = c0 + slope
-        bb = a0 + kr * sy - slope * g
-    return math.nan, False
+        bb, cc, g_prev, active, g, ok = _root_iteration(s1, s2, a0, b0, c0, mu21, mu12, k, steptol, bb, cc, g_prev,
+                                                        active, g, ok)
+        if not active:
+            break
+    return g, ok
+
+
+#: points per block of :func:`maxwellian_root_block` in the batch kernel
+ROOT_BLOCK = 32
+#: rows of the lane array of :func:`maxwellian_root_block`
+ROOT_LANE_ROWS = 14
+
+
+@numba.njit(cache=True, error_model="numpy")  # IEEE arithmetic: vector lanes round as scalar code
+def maxwellian_root_block(columns, valid, start, stop, d, steptol, lanes):
+    r""":func:`_maxwellian_root` for the points ``start .. start + ROOT_BLOCK - 1`` of a batch at
+    once, in vector instructions across the points.
+
+    ``columns`` are the input arrays of the batch (:data:`granmix.kernel.INPUTS` order),
+    ``valid`` their flags; the block holds the points ``start`` to ``min(stop, start +
+    ROOT_BLOCK) - 1``; points that are not valid are skipped (root NaN, not found).  On return
+    ``lanes[12, j]`` (``lanes``: ``ROOT_LANE_ROWS`` x ``ROOT_BLOCK``) holds the root of point
+    ``start + j`` and ``lanes[13, j]`` 1.0 where it was found (else 0.0); rows 0-11 are work
+    space.  Every point goes through the same iteration (:func:`_root_iteration`) as in
+    :func:`_maxwellian_root`; a point's iteration stops when it converges, the block when
+    every point has.  With IEEE arithmetic (no fast-math flags: no contraction, no
+    reassociation) a vector lane and the scalar remainder of the loop round every operation
+    alike, so a point's root is the same bits whatever its neighbours, its place in the
+    block or the size of the block (threads and dask chunks cut a batch anywhere).  It equals
+    the root of :func:`_maxwellian_root` to rounding (a few ulp: the two are compiled
+    separately, and the bits of the shared formula functions depend on what the process
+    compiled before; ``docs/performance.md``).
+    """
+    s1 = lanes[0]
+    s2 = lanes[1]
+    a0 = lanes[2]
+    b0 = lanes[3]
+    c0 = lanes[4]
+    mu21 = lanes[5]
+    mu12 = lanes[6]
+    k = lanes[7]
+    bb = lanes[8]
+    cc = lanes[9]
+    g_prev = lanes[10]
+    active = lanes[11]
+    g = lanes[12]
+    ok = lanes[13]
+    n = min(stop - start, ROOT_BLOCK)
+    for j in range(n):
+        i = start + j
+        if valid[i]:
+            c = _root_lane(columns[0][i], columns[1][i], columns[2][i], columns[3][i], columns[4][i], columns[5][i],
+                           d)
+            for r in range(8):
+                lanes[r, j] = c[r]
+        else:  # c0 < 0 ends the iteration at once (not found)
+            for r in range(8):
+                lanes[r, j] = 1.0
+            c0[j] = -1.0
+    for j in range(n):
+        bb[j] = a0[j]
+        cc[j] = c0[j]
+        g_prev[j] = 0.0
+        active[j] = 1.0
+        g[j] = math.nan
+        ok[j] = 0.0
+    for _ in range(_QUADRATIC_MAXIT + 1):
+        count = 0
+        for j in range(n):
+            b_, c_, gp, act, gj, okj = _root_iteration(s1[j], s2[j], a0[j], b0[j], c0[j], mu21[j], mu12[j], k[j],
+                                                       steptol, bb[j], cc[j], g_prev[j], active[j] != 0.0, g[j],
+                                                       ok[j] != 0.0)
+            bb[j] = b_
+            cc[j] = c_
+            g_prev[j] = gp
+            active[j] = 1.0 if act else 0.0
+            g[j] = gj
+            ok[j] = 1.0 if okj else 0.0
+            count += 1 if act else 0
+        if count == 0:
+            break
 
 
 # ---------------------------------------------------------------------------------------
@@ -426,6 +536,15 @@ def _hcs_record(b, gamma, x1, x2, equipartition, shift):
                     dc1, dc2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
+@numba.njit(cache=True)
+def maxwellian_root_steptol(hcs_order):
+    """The step tolerance of the Maxwellian root (:func:`_maxwellian_root`) in GMD06's HCS of
+    ``hcs_order``: to a step of 1e-8 where it is the root, 0.1 where the cumulant root follows."""
+    if hcs_order >= 1:
+        return _START_STEPTOL
+    return _ROOT_STEPTOL
+
+
 @stage
 def gmd06_hcs_stage(m, d, hcs_order, equipartition):
     r"""GMD06's homogeneous cooling state (``hcs_order`` 0 or 1, linear closure):
@@ -437,12 +556,24 @@ def gmd06_hcs_stage(m, d, hcs_order, equipartition):
     :math:`\zeta^* = 0`).  Flags only ``gamma_unsolved`` (all fields NaN); the other HCS flags
     are :func:`hcs_flags`.
     """
+    g0, ok0 = 1.0, True  # not used at equipartition or elastic
+    if not (equipartition or (m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0)):
+        g0, ok0 = _maxwellian_root(m, d, maxwellian_root_steptol(hcs_order))
+    return gmd06_hcs_from_root(m, d, hcs_order, equipartition, g0, ok0)
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
+def gmd06_hcs_from_root(m, d, hcs_order, equipartition, g0, ok0):
+    """:func:`gmd06_hcs_stage` from the result ``(g0, ok0)`` of :func:`_maxwellian_root` with
+    the tolerance :func:`maxwellian_root_steptol` (the batch kernel computes it for a block of
+    points at once: :func:`maxwellian_root_block`); ``g0, ok0`` are not used at
+    ``equipartition`` or where every :math:`\alpha_{ij} = 1`."""
     cum = hcs_order >= 1
     elastic = m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0
     gamma = 1.0
     if not (equipartition or elastic):
-        steptol = _START_STEPTOL if cum else _ROOT_STEPTOL
-        gamma, ok = _maxwellian_root(m, steptol)
+        steptol = maxwellian_root_steptol(hcs_order)
+        gamma, ok = g0, ok0
         if not ok:
             gamma, ok = _solve_gamma(1.0, m, d, False, steptol, False)
         if not ok:
