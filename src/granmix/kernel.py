@@ -34,9 +34,9 @@ from . import status as st
 from .analyses.kernel import Analyses, analyses_stage
 from .inputs import INPUT_NAMES, Units
 from ._jit import stage
-from .theory.kernel import (ROOT_BLOCK, ROOT_LANE_ROWS, _maxwellian_root, dimensional_stage,
-                            gmd06_hcs_from_root, gmd06_transport, hcs_flags, hcs_stage, maxwellian_root_block,
-                            maxwellian_root_steptol, reduced_stage, transport_stage, uses_gmd06_closed_forms)
+from .theory.kernel import (ROOT_BLOCK, ROOT_LANE_ROWS, dimensional_stage, gmd06_hcs_from_root, gmd06_transport,
+                            hcs_flags, hcs_stage, hcs_stage_from_root, maxwellian_root_block, maxwellian_root_steptol,
+                            maxwellian_start, reduced_stage, transport_stage, uses_gmd06_closed_forms)
 from .theory.parameters import mixture
 from .theory.records import Dimensional, HCSState, Reduced, Transport
 
@@ -183,10 +183,7 @@ def _point_gmd06(inp, d, hcs_order, equip, out):
     """:func:`_point` for the GMD06 scheme with GMD06's HCS (the default): the same stages
     without the Sonine solver, compiled separately so that the default path does not pay for
     compiling the general solver."""
-    m = mixture(inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], d)
-    g0, ok0 = 1.0, True  # not used at equipartition or elastic
-    if not (equip or (m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0)):
-        g0, ok0 = _maxwellian_root(m, d, maxwellian_root_steptol(hcs_order))
+    g0, ok0 = maxwellian_start(mixture(inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], d), d, hcs_order, equip)
     return _point_gmd06_from_root(inp, d, hcs_order, equip, g0, ok0, out)
 
 
@@ -205,12 +202,15 @@ def _point_gmd06_from_root(inp, d, hcs_order, equip, g0, ok0, out):
 
 
 @numba.njit(**_JIT)
-def _stages_point(inp, d, sonine, hcs_order, closure, equip, cf, ws):
+def _stages_point(inp, d, sonine, hcs_order, closure, equip, cf, ws, g0, ok0, given):
     """The records of every stage of one point (the chain of :func:`_point`, plus the GMD06
-    scheme's intermediates), for :func:`stages`."""
+    scheme's intermediates), for :func:`stages`; with ``given``, from the Maxwellian root
+    ``(g0, ok0)`` (the batch loop's, :func:`stages`)."""
     m = mixture(inp[0], inp[1], inp[2], inp[3], inp[4], inp[5], d)
     u = Units(inp[6], inp[7], inp[8], inp[9])
-    h, status = hcs_stage(m, d, hcs_order, closure, equip)
+    if not given:
+        g0, ok0 = maxwellian_start(m, d, min(hcs_order, 1), equip)
+    h, status = hcs_stage_from_root(m, d, hcs_order, closure, equip, g0, ok0)
     details, t, s_tr = gmd06_transport(m, h, d)  # the intermediates and their record from one evaluation
     if not uses_gmd06_closed_forms(sonine, hcs_order, closure):
         t, s_tr = transport_stage(m, h, d, sonine, hcs_order, closure, cf, ws)
@@ -408,7 +408,15 @@ def stages(mass_ratio, size_ratio, x1, alpha11=None, alpha22=None, alpha12=None,
     alphas, names = resolve_restitution(alpha, alpha11, alpha22, alpha12)
     raw = dict(mass_ratio=mass_ratio, size_ratio=size_ratio, x1=x1, **alphas, m2=m2, sigma2=sigma2, n=n, T=T)
     inp = np.array([validate_scalar(names.get(k, k), raw[k], spec_name=k) for k in INPUT_NAMES])
-    m, u, h, details, t, red, dim, an, code = _stages_point(inp, *approx.kernel_args(), *solver_arrays(approx))
+    d, _, hcs_order, _, equip = approx.kernel_args()
+    g0, ok0, given = 1.0, True, False
+    if not (approx.uses_sonine_solver or equip):  # the root as the batch loop computes it (the same function)
+        lanes = np.empty((ROOT_LANE_ROWS, 1))
+        maxwellian_root_block(tuple(inp[k:k + 1].copy() for k in range(10)), np.ones(1, dtype=bool), 0, 1, d,
+                              maxwellian_root_steptol(hcs_order), lanes)
+        g0, ok0, given = float(lanes[12, 0]), bool(lanes[13, 0] != 0.0), True
+    m, u, h, details, t, red, dim, an, code = _stages_point(inp, *approx.kernel_args(), *solver_arrays(approx),
+                                                            g0, ok0, given)
     out = {"mixture": m._asdict(), "units": u._asdict(), "hcs": h._asdict()}
     out.update({k: v._asdict() for k, v in details._asdict().items()})
     out.update(transport=t._asdict(), reduced=red._asdict(), dimensional=dim._asdict(), analyses=an._asdict())

@@ -285,6 +285,9 @@ _CF_EXACT_TOL = 3e-13
 #: m = M_CF; it grows as u -> 1 and lambda -> 0).  Its rounding: the machine changes it by up to
 #: 1e-12 (0.7e-12 ... 1.9e-12 at the sample, 4.4e-12 ... 8.7e-12 at the corner)
 _QUAD_TOL = 2e-11
+#: the same at the sample of test_closed_forms_equal_quadrature alone (measured 0.7e-12 ... 1.9e-12
+#: over the 15 CPU targets and OpenBLAS kernels above)
+_QUAD_SAMPLE_TOL = 5e-12
 #: points (q, p) = (a/c, b/c) on the unit circle (u = q^2, 1 - u = p^2 rational) and lambda, near
 #: the sample points where the quadrature differs most from the closed forms (u = 0.98 and 0.9 at
 #: lambda = 0.05, u = 0.384 at lambda = 3.75) and on the old window about 3/2 (lambda = 0.5)
@@ -406,7 +409,9 @@ def test_closed_forms_equal_quadrature(d):
     rules: exact for these polynomial integrands, but summed in floating point) agree where the
     closed forms are used and the quadrature is accurate (0.05 <= lambda <= 4, 0.02 <= u <= 0.98:
     on each of the three expansions and at their joins), relative to the scale of the Maxwellian
-    block, to the quadrature's rounding: within ``_QUAD_TOL`` = 2e-11.  Which side is off is
+    block, to the quadrature's rounding: within ``_QUAD_SAMPLE_TOL`` = 5e-12 at the sample
+    (``_QUAD_TOL`` = 2e-11 at the exact points, which include the corner u = 0.98,
+    lambda = 0.05).  Which side is off is
     decided by the exact values (the generator's derivation at ``_TRANSPORT_EXACT_POINTS``, near
     the sample points where the two differ most): the closed forms are within 9.2e-14 of them
     (tested to ``_CF_EXACT_TOL`` = 3e-13), the quadrature loses up to 1.9e-12 at the sample and
@@ -432,7 +437,7 @@ def test_closed_forms_equal_quadrature(d):
         CF.eval_transport_dense(C, D, L, R, N, M, u, lam, cf, mon)
         for f in range(4):
             scale = np.max(np.abs(quad[f, 0]))
-            assert np.max(np.abs(cf[f] - quad[f])) <= _QUAD_TOL * scale, (u, lam, f)
+            assert np.max(np.abs(cf[f] - quad[f])) <= _QUAD_SAMPLE_TOL * scale, (u, lam, f)
     idx, co = CF.TABLES[(d, "SS")]
     K = CF.K_S
     for _ in range(10):     # SS about 3/2 (its old window; every centre: test_ss_closed_forms_equal_quadrature)
@@ -745,7 +750,7 @@ def test_ss_closed_forms_equal_quadrature(d):
     exact integrals, agree to rounding relative to each block where the quadrature is accurate
     (0.05 <= lambda <= 1e6 on physical pairs, 0.02 <= u <= 0.98 or u lambda >= 0.05: the
     quadrature loses 8e-13 of the block at lambda = 0.05, less above), real and complex (complex
-    step: derivatives); the solver's pair routine gives the same sums."""
+    step: derivatives); the solver's pair routine gives the same closed form."""
     from granmix.theory.sonine.hcs import _families
 
     rng = np.random.default_rng(3)
@@ -768,7 +773,10 @@ def test_ss_closed_forms_equal_quadrature(d):
             f = np.zeros((K,) * 3, dtype=dt)
             _families(float(d), K - 2, uc, lc, f)
             f = f.imag / h if z else f
-            np.testing.assert_array_equal(f, c[:K, :K, :K])  # the solver's pair routine: the same sum
+            # the solver's pair routine: the same closed form (to rounding: its smaller table is summed
+            # with other vector lengths; 5e-13 of an element, 1e-16 absolute, seen with numba 0.60), not
+            # the quadrature (which differs by up to 2e-12 of the block)
+            assert _block_error(f, c[:K, :K, :K]) <= 1e-14, (u, lam, z)
 
 
 def test_ss_centres_are_one_polynomial():

@@ -10,7 +10,10 @@ cumulants, a safeguarded Newton iteration, and bracketing with Brent's method as
 implicit differentiation for the :math:`x_1`-derivatives) and the status flags.  The stages are
 ``stage`` functions (:func:`granmix._jit.stage`): compiled into the kernel's loop when called
 from it, plain Python when called from Python (for inspection, benchmarks and the derivation
-tool).
+tool); the root finders and :func:`gmd06_hcs_from_root` (GMD06's HCS after the Maxwellian
+root, called by every path: the batch loop, :func:`granmix.kernel.stages` and the point
+functions) are compiled functions of their own, and :func:`maxwellian_root_block` computes
+the Maxwellian roots of a block of points at once for the batch loop.
 
 Stage contract (``d`` float dimension, ``sonine`` int code with 0 = the GMD06 scheme,
 ``hcs_order`` int, ``equipartition`` bool -- explicit arguments, never globals):
@@ -78,7 +81,14 @@ from .transport import (
 
 __all__ = [
     "hcs_stage",
+    "hcs_stage_from_root",
     "gmd06_hcs_stage",
+    "gmd06_hcs_from_root",
+    "maxwellian_root_block",
+    "maxwellian_root_steptol",
+    "maxwellian_start",
+    "ROOT_BLOCK",
+    "ROOT_LANE_ROWS",
     "hcs_flags",
     "hcs_state",
     "collision_stage",
@@ -364,9 +374,10 @@ def _maxwellian_root(m, d, steptol):
 
     One iteration is :func:`_root_iteration`, written without branches so that the batch
     kernel runs it for a block of points at once (:func:`maxwellian_root_block`, vector
-    instructions across the points); this is the same iteration for one point, from the
-    inputs in ``m`` (the coefficients are recomputed from them; ``d`` is the dimension), in
-    IEEE arithmetic as there.
+    instructions across the points); this is the same iteration for one point, in IEEE
+    arithmetic as there.  The coefficients are recomputed from the inputs in ``m`` (its
+    ``mass_ratio, size_ratio, x1, alpha_ij``; ``m`` must be ``mixture(..., d)`` of the same
+    dimension ``d``).
     """
     s1, s2, a0, b0, c0, mu21, mu12, k = _root_lane(m.mass_ratio, m.size_ratio, m.x1, m.alpha11, m.alpha22,
                                                    m.alpha12, d)
@@ -398,17 +409,19 @@ def maxwellian_root_block(columns, valid, start, stop, d, steptol, lanes):
     ``columns`` are the input arrays of the batch (:data:`granmix.kernel.INPUTS` order),
     ``valid`` their flags; the block holds the points ``start`` to ``min(stop, start +
     ROOT_BLOCK) - 1``; points that are not valid are skipped (root NaN, not found).  On return
-    ``lanes[12, j]`` (``lanes``: ``ROOT_LANE_ROWS`` x ``ROOT_BLOCK``) holds the root of point
+    ``lanes[12, j]`` (``lanes``: ``ROOT_LANE_ROWS`` rows and at least ``min(stop - start,
+    ROOT_BLOCK)`` columns; not checked: the batch loop allocates it) holds the root of point
     ``start + j`` and ``lanes[13, j]`` 1.0 where it was found (else 0.0); rows 0-11 are work
     space.  Every point goes through the same iteration (:func:`_root_iteration`) as in
     :func:`_maxwellian_root`; a point's iteration stops when it converges, the block when
-    every point has.  With IEEE arithmetic (no fast-math flags: no contraction, no
-    reassociation) a vector lane and the scalar remainder of the loop round every operation
-    alike, so a point's root is the same bits whatever its neighbours, its place in the
-    block or the size of the block (threads and dask chunks cut a batch anywhere).  It equals
-    the root of :func:`_maxwellian_root` to rounding (a few ulp: the two are compiled
-    separately, and the bits of the shared formula functions depend on what the process
-    compiled before; ``docs/performance.md``).
+    every point has.  The iteration is compiled with IEEE arithmetic (no fast-math flags: no
+    contraction, no reassociation), so a vector lane and the scalar remainder of the loop
+    round every operation alike; the coefficients are computed point by point by the same
+    scalar code.  So a point's root is the same bits whatever its neighbours, its place in
+    the block or the size of the block (threads and dask chunks cut a batch anywhere).  It
+    equals the root of :func:`_maxwellian_root` to rounding (a few ulp: the two are compiled
+    separately, and the bits of the shared formula functions of the coefficients depend on
+    what the process compiled before; ``docs/performance.md``).
     """
     s1 = lanes[0]
     s2 = lanes[1]
@@ -556,10 +569,19 @@ def gmd06_hcs_stage(m, d, hcs_order, equipartition):
     :math:`\zeta^* = 0`).  Flags only ``gamma_unsolved`` (all fields NaN); the other HCS flags
     are :func:`hcs_flags`.
     """
-    g0, ok0 = 1.0, True  # not used at equipartition or elastic
+    g0, ok0 = maxwellian_start(m, d, hcs_order, equipartition)
+    return gmd06_hcs_from_root(m, d, hcs_order, equipartition, g0, ok0)
+
+
+@stage
+def maxwellian_start(m, d, hcs_order, equipartition):
+    r"""``(g0, ok0)`` of :func:`gmd06_hcs_from_root` for one point: the Maxwellian root
+    (:func:`_maxwellian_root`, tolerance :func:`maxwellian_root_steptol`), or ``(1.0, True)``
+    (not used) at ``equipartition`` or where every :math:`\alpha_{ij} = 1`."""
+    g0, ok0 = 1.0, True
     if not (equipartition or (m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0)):
         g0, ok0 = _maxwellian_root(m, d, maxwellian_root_steptol(hcs_order))
-    return gmd06_hcs_from_root(m, d, hcs_order, equipartition, g0, ok0)
+    return g0, ok0
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract", "arcp", "reassoc", "nsz"})
@@ -737,7 +759,15 @@ def hcs_stage(m, d, hcs_order, closure, equipartition):
     fields NaN; with ``hcs_untrusted`` when the order-``K`` equations have no root), and
     those of :func:`hcs_flags`.
     """
-    h, status = gmd06_hcs_stage(m, d, min(hcs_order, 1), equipartition)
+    g0, ok0 = maxwellian_start(m, d, min(hcs_order, 1), equipartition)
+    return hcs_stage_from_root(m, d, hcs_order, closure, equipartition, g0, ok0)
+
+
+@stage
+def hcs_stage_from_root(m, d, hcs_order, closure, equipartition, g0, ok0):
+    """:func:`hcs_stage` from the Maxwellian root ``(g0, ok0)`` of :func:`maxwellian_start`
+    (or of :func:`maxwellian_root_block`, as in the batch loop: :func:`granmix.kernel.stages`)."""
+    h, status = gmd06_hcs_from_root(m, d, min(hcs_order, 1), equipartition, g0, ok0)
     if status & st.GAMMA_UNSOLVED:
         return h, status
     elastic = m.alpha11 == 1.0 and m.alpha22 == 1.0 and m.alpha12 == 1.0

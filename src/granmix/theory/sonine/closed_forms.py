@@ -41,7 +41,7 @@ centre of :func:`centre_index` it is within 9e-16 of the block ``SS[k]`` of each
 :math:`\lambda = 10^{-6}` to :math:`10^6`, ``d = 2, 3``; about 3/2 alone (as it was used
 before, for :math:`0.5 \le \lambda \le 4`) it loses 1.3e-12 at :math:`\lambda = 0.01` and
 1e-10 at :math:`10^{-4}`.  The quadrature is less accurate everywhere but at one corner
-(``LAM_TOP`` above): 2.5e-6 at :math:`\lambda = 10^{-6}`, 3e-9 at 1e-3, 4e-11 below 1,
+(``LAM_TOP`` above): 2.5e-6 at :math:`\lambda = 10^{-6}`, 3e-9 at 1e-3, 3e-10 at 0.01-0.1, 4e-11 at 0.1-1,
 2e-12 up to 10, 3e-15 above.
 
 Within their range these are used instead of the quadrature (they are several times
