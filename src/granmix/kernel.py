@@ -225,6 +225,20 @@ def _stages_point(inp, d, sonine, hcs_order, closure, equip, cf, ws, g0, ok0, gi
 _JIT_BATCH = dict(_JIT, nogil=True)  # the batch loops release the GIL: chunks run on threads (run_batch)
 
 
+@stage
+def _load_point(columns, valid, i, inp, out, status):
+    """Point ``i`` of a batch: its inputs into ``inp`` and True if it is valid; else NaN
+    outputs, status ``invalid_input`` and False."""
+    if not valid[i]:
+        for k in range(_N_OUT):
+            out[i, k] = math.nan
+        status[i] = st.INVALID_INPUT
+        return False
+    for k in range(10):
+        inp[k] = columns[k][i]
+    return True
+
+
 @numba.njit(**_JIT_BATCH)
 def evaluate_batch(columns, valid, d, sonine, hcs_order, closure, equip, cf, ws, out, status):
     """Evaluate every point whose ``valid`` flag is set (any approximation).
@@ -236,14 +250,8 @@ def evaluate_batch(columns, valid, d, sonine, hcs_order, closure, equip, cf, ws,
     """
     inp = np.empty(10)
     for i in range(valid.shape[0]):
-        if not valid[i]:
-            for k in range(_N_OUT):
-                out[i, k] = math.nan
-            status[i] = st.INVALID_INPUT
-            continue
-        for k in range(10):
-            inp[k] = columns[k][i]
-        status[i] = _point(inp, d, sonine, hcs_order, closure, equip, cf, ws, out[i])
+        if _load_point(columns, valid, i, inp, out, status):
+            status[i] = _point(inp, d, sonine, hcs_order, closure, equip, cf, ws, out[i])
 
 
 @numba.njit(**_JIT_BATCH)
@@ -263,13 +271,8 @@ def evaluate_batch_gmd06(columns, valid, d, hcs_order, equip, out, status):
         if not equip:
             maxwellian_root_block(columns, valid, start, stop, d, steptol, lanes)
         for i in range(start, stop):
-            if not valid[i]:
-                for k in range(_N_OUT):
-                    out[i, k] = math.nan
-                status[i] = st.INVALID_INPUT
+            if not _load_point(columns, valid, i, inp, out, status):
                 continue
-            for k in range(10):
-                inp[k] = columns[k][i]
             g0, ok0 = 1.0, True  # not used at equipartition
             if not equip:
                 g0, ok0 = lanes[12, i - start], lanes[13, i - start] != 0.0
